@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs every test: formatting and lints, the Rust tests (physics, FMI layer, generated files),
+# and the Python tests that drive the built FMU through fmpy and libcosimpy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets -- -D warnings
+cargo test --workspace
+cargo run --release -q -p fmu-build >/dev/null
+if ls tests/python/test_*.py >/dev/null 2>&1; then
+  .venv/bin/python -m pytest -q tests/python
+fi

@@ -1,0 +1,21 @@
+//! The physics core: the REF tire model of Wei, Nasdala and Rothert (2009), with no FMI in sight.
+//!
+//! - [`params`]: parameters (Table 1) and their validation.
+//! - [`modal`]: modal coefficients (Eq. 13, 30), frequencies (Eq. 9, Tables 3, 4), Eq. 39.
+//! - [`identify`]: EI, k_w, k_v from measured frequencies (Sec. 3).
+//! - [`propagator`]: exact per-step propagators, perturbation (Eq. 32) and exact.
+//! - [`tire`]: the stepped model and its outputs.
+//! - [`frame`]: the one mapping between ISO 8855 and the paper's frame.
+
+pub mod frame;
+pub mod identify;
+pub mod modal;
+pub mod params;
+pub mod phi;
+pub mod propagator;
+pub mod tire;
+
+pub use frame::{AxleLoad, Inputs};
+pub use params::{Damping, MAX_MODES, Parameter, ParameterError, TireParameters};
+pub use propagator::PropagatorKind;
+pub use tire::{ContactDeformation, DynamicState, ModeState, RefTire, TireError};

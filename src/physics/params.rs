@@ -1,0 +1,201 @@
+//! Tire parameters (Table 1 of the paper, with the identified stiffnesses) and their validation.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// The largest number of flexible modes N a model may carry. The mode series converges like 1/N
+/// (see `docs/model.md`), so 1000 modes bring the steady contact deflection within about 0.1 %.
+pub const MAX_MODES: usize = 1000;
+
+/// Sidewall damping (Eq. 27, 30).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Damping {
+    /// One modal damping ratio zeta for every mode: c_n = 2 zeta sqrt(k_n(0) m_n), with the
+    /// non-rotating k_n, so that c_n is a property of the tire and does not change with speed.
+    ModalRatio(f64),
+    /// Distributed viscous damping of the sidewall [N s/m^2]: c_n = c_v + c_w n^2 (Eq. 30).
+    Distributed { radial: f64, tangential: f64 },
+}
+
+/// Parameters of the ring on elastic foundation.
+///
+/// Angles and the contact point follow the project's ISO 8855 convention; see [`super::frame`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TireParameters {
+    /// Mean ring radius r [m].
+    pub radius: f64,
+    /// Ring width b [m].
+    pub width: f64,
+    /// Ring thickness h [m] (documentation only: the inextensible ring does not use it).
+    pub thickness: f64,
+    /// Ring cross-section area A [m^2].
+    pub area: f64,
+    /// Ring density rho [kg/m^3].
+    pub density: f64,
+    /// Bending stiffness EI [N m^2].
+    pub bending_stiffness: f64,
+    /// Inflation pressure p0 [Pa].
+    pub pressure: f64,
+    /// Radial sidewall stiffness k_w [N/m^2].
+    pub radial_stiffness: f64,
+    /// Tangential sidewall stiffness k_v [N/m^2].
+    pub tangential_stiffness: f64,
+    /// Sidewall damping.
+    pub damping: Damping,
+    /// Number of flexible modes N (n = 1..N); the torsional mode n = 0 is always included.
+    pub modes: usize,
+    /// Fixed-frame angle phi0 of the contact point from the downward vertical, positive toward
+    /// the front [rad].
+    pub contact_angle: f64,
+}
+
+impl Default for TireParameters {
+    /// The 195/70R14 tire of Table 1 with EI = 1.41 N m^2, k_w = 1.64e6 N/m^2, k_v = 2.19e5 N/m^2
+    /// (Sec. 3), modal damping 0.1 and 30 modes.
+    fn default() -> Self {
+        Self {
+            radius: 0.285,
+            width: 0.16,
+            thickness: 0.01,
+            area: 0.0016,
+            density: 2280.0,
+            bending_stiffness: 1.41,
+            pressure: 2.5e5,
+            radial_stiffness: 1.64e6,
+            tangential_stiffness: 2.19e5,
+            damping: Damping::ModalRatio(0.1),
+            modes: 30,
+            contact_angle: 0.0,
+        }
+    }
+}
+
+/// Which parameter a [`ParameterError`] is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Parameter {
+    Radius,
+    Width,
+    Thickness,
+    Area,
+    Density,
+    BendingStiffness,
+    Pressure,
+    RadialStiffness,
+    TangentialStiffness,
+    DampingRatio,
+    RadialDamping,
+    TangentialDamping,
+    Modes,
+    ContactAngle,
+}
+
+impl Parameter {
+    /// The symbol used in the paper.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Parameter::Radius => "r",
+            Parameter::Width => "b",
+            Parameter::Thickness => "h",
+            Parameter::Area => "A",
+            Parameter::Density => "rho",
+            Parameter::BendingStiffness => "EI",
+            Parameter::Pressure => "p0",
+            Parameter::RadialStiffness => "k_w",
+            Parameter::TangentialStiffness => "k_v",
+            Parameter::DampingRatio => "zeta",
+            Parameter::RadialDamping => "c_w",
+            Parameter::TangentialDamping => "c_v",
+            Parameter::Modes => "N",
+            Parameter::ContactAngle => "phi0",
+        }
+    }
+}
+
+/// A parameter outside its allowed range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParameterError {
+    pub parameter: Parameter,
+    pub value: f64,
+    pub allowed: &'static str,
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} is not allowed: it must be {}", self.parameter.symbol(), self.value, self.allowed)
+    }
+}
+
+impl std::error::Error for ParameterError {}
+
+fn check(parameter: Parameter, value: f64, ok: bool, allowed: &'static str) -> Result<(), ParameterError> {
+    if value.is_finite() && ok { Ok(()) } else { Err(ParameterError { parameter, value, allowed }) }
+}
+
+impl TireParameters {
+    /// Checks every parameter; the first one out of range is reported.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        const POSITIVE: &str = "finite and > 0";
+        const NON_NEGATIVE: &str = "finite and >= 0";
+        check(Parameter::Radius, self.radius, self.radius > 0.0, POSITIVE)?;
+        check(Parameter::Width, self.width, self.width > 0.0, POSITIVE)?;
+        check(Parameter::Thickness, self.thickness, self.thickness > 0.0, POSITIVE)?;
+        check(Parameter::Area, self.area, self.area > 0.0, POSITIVE)?;
+        check(Parameter::Density, self.density, self.density > 0.0, POSITIVE)?;
+        check(Parameter::BendingStiffness, self.bending_stiffness, self.bending_stiffness > 0.0, POSITIVE)?;
+        check(Parameter::Pressure, self.pressure, self.pressure >= 0.0, NON_NEGATIVE)?;
+        check(Parameter::RadialStiffness, self.radial_stiffness, self.radial_stiffness >= 0.0, NON_NEGATIVE)?;
+        check(
+            Parameter::TangentialStiffness,
+            self.tangential_stiffness,
+            self.tangential_stiffness >= 0.0,
+            NON_NEGATIVE,
+        )?;
+        match self.damping {
+            Damping::ModalRatio(zeta) => check(Parameter::DampingRatio, zeta, (0.0..1.0).contains(&zeta), "in [0, 1)")?,
+            Damping::Distributed { radial, tangential } => {
+                check(Parameter::RadialDamping, radial, radial >= 0.0, NON_NEGATIVE)?;
+                check(Parameter::TangentialDamping, tangential, tangential >= 0.0, NON_NEGATIVE)?;
+            }
+        }
+        check(Parameter::Modes, self.modes as f64, (1..=MAX_MODES).contains(&self.modes), "an integer from 1 to 1000")?;
+        check(Parameter::ContactAngle, self.contact_angle, true, "finite")
+    }
+
+    /// Ring mass per unit length rho A [kg/m].
+    pub fn mass_per_length(&self) -> f64 {
+        self.density * self.area
+    }
+
+    /// Total ring mass 2 pi r rho A [kg]: the mass the tire adds to the hub.
+    pub fn ring_mass(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.radius * self.mass_per_length()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        TireParameters::default().validate().unwrap();
+    }
+
+    #[test]
+    fn errors_name_the_parameter_value_and_range() {
+        let p = TireParameters { radius: -0.1, ..Default::default() };
+        let e = p.validate().unwrap_err();
+        assert_eq!(e.parameter, Parameter::Radius);
+        assert_eq!(e.to_string(), "parameter r = -0.1 is not allowed: it must be finite and > 0");
+        let p = TireParameters { damping: Damping::ModalRatio(1.0), ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().parameter, Parameter::DampingRatio);
+        let p = TireParameters { modes: 0, ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().parameter, Parameter::Modes);
+        let p = TireParameters { modes: MAX_MODES + 1, ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().parameter, Parameter::Modes);
+        let p = TireParameters { radial_stiffness: f64::NAN, ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().parameter, Parameter::RadialStiffness);
+        let p = TireParameters { tangential_stiffness: -1.0, ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().parameter, Parameter::TangentialStiffness);
+    }
+}

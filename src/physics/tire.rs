@@ -1,0 +1,428 @@
+//! The REF tire: modal state, exact stepping, and outputs on demand.
+
+use super::frame::{self, AxleLoad, Inputs, PaperLoads};
+use super::modal::{critical_speed, modal_coefficients};
+use super::params::{ParameterError, TireParameters};
+use super::propagator::{ModeModel, ModeStep, PropagatorKind};
+use nalgebra::Vector2;
+use num_complex::Complex64;
+use std::f64::consts::{PI, TAU};
+use std::fmt;
+
+type C = Complex64;
+const I: C = C::new(0.0, 1.0);
+
+/// One mode's state in the ring's rotating frame (Eq. 11): v = a_n cos n theta + b_n sin n theta.
+/// For n = 0 only `a` (the rigid rotation of the ring against the hub) is used.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ModeState {
+    pub a: f64,
+    pub b: f64,
+    pub a_dot: f64,
+    pub b_dot: f64,
+}
+
+/// Radial and tangential ring displacement at the contact point and the rate of the radial one,
+/// in the fixed frame [m], [m/s]. `w` is positive outward (negative under load); `v` is positive
+/// along the tangent in the direction of contact.Fx.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactDeformation {
+    pub w: f64,
+    pub v: f64,
+    /// d/dt of `w`, the time derivative of the displacement state for both propagators. (The
+    /// perturbation propagator's own rate state differs from it by O(zeta); see docs/model.md.)
+    pub dw: f64,
+}
+
+/// Everything that evolves in time, for FMU state snapshots.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DynamicState {
+    pub time: f64,
+    /// Ring rotation angle in the paper's frame, in [0, 2 pi).
+    pub ring_angle: f64,
+    pub inputs: Inputs,
+    pub input_rates: Inputs,
+    /// Modes n = 0..=N.
+    pub modes: Vec<ModeState>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TireError {
+    Parameter(ParameterError),
+    /// An input (or input rate) that is NaN or infinite.
+    NonFiniteInput {
+        name: &'static str,
+        value: f64,
+    },
+    /// A step size that is not finite and > 0.
+    InvalidStep(f64),
+    /// The state would overflow: the response grows without bound (above the critical speed
+    /// with damping, Sec. 6.2).
+    Diverged {
+        time: f64,
+    },
+    /// No steady state exists under the current inputs (a mode without stiffness is loaded).
+    NoEquilibrium {
+        mode: usize,
+    },
+    /// A dynamic state that does not fit this model.
+    InvalidState(&'static str),
+}
+
+impl fmt::Display for TireError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TireError::Parameter(e) => e.fmt(f),
+            TireError::NonFiniteInput { name, value } => write!(f, "input {name} = {value} is not finite"),
+            TireError::InvalidStep(h) => write!(f, "step size {h} must be finite and > 0"),
+            TireError::Diverged { time } => write!(
+                f,
+                "the response grows without bound at t = {time} s (ring speed above the critical speed with damping); the state was not updated"
+            ),
+            TireError::NoEquilibrium { mode } => {
+                write!(f, "no equilibrium exists under the current inputs: mode n = {mode} has no stiffness")
+            }
+            TireError::InvalidState(why) => write!(f, "invalid state: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for TireError {}
+
+impl From<ParameterError> for TireError {
+    fn from(e: ParameterError) -> Self {
+        TireError::Parameter(e)
+    }
+}
+
+/// The ring on elastic foundation with N + 1 modes, stepped by an exact propagator.
+#[derive(Clone, Debug)]
+pub struct RefTire {
+    params: TireParameters,
+    kind: PropagatorKind,
+    models: Vec<ModeModel>,
+    models_omega: f64,
+    steps: Vec<ModeStep>,
+    steps_key: Option<(f64, f64)>,
+    z: Vec<C>,
+    z_dot: Vec<C>,
+    z_next: Vec<C>,
+    z_dot_next: Vec<C>,
+    time: f64,
+    ring_angle: f64,
+    inputs: Inputs,
+    input_rates: Inputs,
+    hub_stiffness: f64,
+    hub_damping: f64,
+    torsional_stiffness: f64,
+    torsional_damping: f64,
+}
+
+fn check_finite(inputs: &Inputs) -> Result<(), TireError> {
+    match inputs.named().into_iter().find(|(_, v)| !v.is_finite()) {
+        Some((name, value)) => Err(TireError::NonFiniteInput { name, value }),
+        None => Ok(()),
+    }
+}
+
+impl RefTire {
+    /// A tire at rest at t = 0 with zero inputs.
+    pub fn new(params: TireParameters, kind: PropagatorKind) -> Result<Self, TireError> {
+        params.validate()?;
+        let count = params.modes + 1;
+        let mut tire = Self {
+            params,
+            kind,
+            models: Vec::with_capacity(count),
+            models_omega: f64::NAN,
+            steps: Vec::with_capacity(count),
+            steps_key: None,
+            z: vec![C::new(0.0, 0.0); count],
+            z_dot: vec![C::new(0.0, 0.0); count],
+            z_next: vec![C::new(0.0, 0.0); count],
+            z_dot_next: vec![C::new(0.0, 0.0); count],
+            time: 0.0,
+            ring_angle: 0.0,
+            inputs: Inputs::default(),
+            input_rates: Inputs::default(),
+            hub_stiffness: params.radial_stiffness + params.tangential_stiffness,
+            hub_damping: super::modal::modal_damping(&params, 1),
+            torsional_stiffness: params.tangential_stiffness,
+            torsional_damping: super::modal::modal_damping(&params, 0),
+        };
+        tire.rebuild_models(0.0);
+        Ok(tire)
+    }
+
+    pub fn parameters(&self) -> &TireParameters {
+        &self.params
+    }
+
+    pub fn propagator(&self) -> PropagatorKind {
+        self.kind
+    }
+
+    /// The propagator mode n actually uses (see [`ModeModel::kind`]).
+    pub fn mode_propagator(&self, n: usize) -> PropagatorKind {
+        self.models[n].kind
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    /// Sets the inputs held over the next step. Rejected, leaving the tire unchanged, if any is
+    /// not finite.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), TireError> {
+        check_finite(&inputs)?;
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    /// Rates of the inputs: a step then ramps each input linearly (first-order hold). The rate
+    /// of omega is ignored: the ring speed is held per step and Omega-dot terms are neglected,
+    /// as in the paper.
+    pub fn set_input_rates(&mut self, rates: Inputs) -> Result<(), TireError> {
+        check_finite(&rates)?;
+        self.input_rates = rates;
+        Ok(())
+    }
+
+    pub fn input_rates(&self) -> &Inputs {
+        &self.input_rates
+    }
+
+    /// The critical speed of Eq. 39 [rad/s], if any mode has one.
+    pub fn critical_speed(&self) -> Option<f64> {
+        critical_speed(&self.params)
+    }
+
+    /// True when |omega| exceeds the critical speed.
+    pub fn is_supercritical(&self) -> bool {
+        self.critical_speed().is_some_and(|w| self.inputs.omega.abs() > w)
+    }
+
+    fn rebuild_models(&mut self, omega_paper: f64) {
+        self.models.clear();
+        for n in 0..=self.params.modes {
+            let mc = modal_coefficients(&self.params, n, omega_paper);
+            self.models.push(ModeModel::new(&mc, self.kind));
+        }
+        self.models_omega = omega_paper;
+        self.steps_key = None;
+    }
+
+    fn ensure_steps(&mut self, h: f64, omega_paper: f64) {
+        if self.models_omega.to_bits() != omega_paper.to_bits() {
+            self.rebuild_models(omega_paper);
+        }
+        if self.steps_key.is_some_and(|(kh, _)| kh.to_bits() == h.to_bits()) {
+            return;
+        }
+        self.steps.clear();
+        for (n, model) in self.models.iter().enumerate() {
+            self.steps.push(model.step(n, omega_paper, h));
+        }
+        self.steps_key = Some((h, omega_paper));
+    }
+
+    /// The load-frame generalized force P_n of Eq. 14/21 for a radial and a tangential point
+    /// load at phi0 (projection factor 1/(pi r), 1/(2 pi r) for n = 0), with the inertial load
+    /// i m_1 a of an accelerating hub on n = 1. `contact_phase` = e^{i n theta0}; `hub_phase` =
+    /// e^{-i Theta}. The result is the rotating-frame force e^{-i n Theta} P_n.
+    fn generalized_force(&self, n: usize, loads: &PaperLoads, contact_phase: C, hub_phase: C) -> C {
+        let projection = if n == 0 { 0.5 } else { 1.0 } / (PI * self.params.radius);
+        let mut force = contact_phase * C::new(loads.tangential, n as f64 * loads.radial) * projection;
+        if n == 1 {
+            let ring_mass = self.models[1].mass();
+            force += hub_phase * I * ring_mass * loads.hub_acceleration;
+        }
+        force
+    }
+
+    /// Advances the state by h with the exact propagator. On error the state is unchanged.
+    pub fn step(&mut self, h: f64) -> Result<(), TireError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(TireError::InvalidStep(h));
+        }
+        let end_inputs = self.inputs.advanced(&self.input_rates, h);
+        check_finite(&end_inputs)?;
+        let start = frame::to_paper(&self.inputs);
+        let end = frame::to_paper(&end_inputs);
+        let ramp = PaperLoads {
+            omega: start.omega,
+            radial: end.radial - start.radial,
+            tangential: end.tangential - start.tangential,
+            hub_acceleration: end.hub_acceleration - start.hub_acceleration,
+        };
+        self.ensure_steps(h, start.omega);
+        let ring_angle = (self.ring_angle + start.omega * h).rem_euclid(TAU);
+        let contact_rotor = C::from_polar(1.0, self.contact_angle_paper() - ring_angle);
+        let hub_phase = C::from_polar(1.0, -ring_angle);
+        let mut contact_phase = C::new(1.0, 0.0);
+        let mut finite = true;
+        for n in 0..self.steps.len() {
+            let s = &self.steps[n];
+            let hold = self.generalized_force(n, &start, contact_phase, hub_phase);
+            let change = self.generalized_force(n, &ramp, contact_phase, hub_phase);
+            let next = s.transition * Vector2::new(self.z[n], self.z_dot[n]) + s.hold * hold + s.ramp * change;
+            finite &= next[0].is_finite() && next[1].is_finite();
+            self.z_next[n] = next[0];
+            self.z_dot_next[n] = next[1];
+            contact_phase *= contact_rotor;
+        }
+        if !finite {
+            return Err(TireError::Diverged { time: self.time });
+        }
+        std::mem::swap(&mut self.z, &mut self.z_next);
+        std::mem::swap(&mut self.z_dot, &mut self.z_dot_next);
+        self.ring_angle = ring_angle;
+        self.time += h;
+        self.inputs = end_inputs;
+        Ok(())
+    }
+
+    fn contact_angle_paper(&self) -> f64 {
+        self.params.contact_angle
+    }
+
+    /// Puts every mode at rest.
+    pub fn set_at_rest(&mut self) {
+        self.z.iter_mut().chain(self.z_dot.iter_mut()).for_each(|x| *x = C::new(0.0, 0.0));
+    }
+
+    /// Puts every mode in the steady state of the current propagator under the current inputs,
+    /// so that stepping with unchanged inputs leaves the outputs constant.
+    pub fn set_at_equilibrium(&mut self) -> Result<(), TireError> {
+        let loads = frame::to_paper(&self.inputs);
+        if self.models_omega.to_bits() != loads.omega.to_bits() {
+            self.rebuild_models(loads.omega);
+        }
+        let contact_rotor = C::from_polar(1.0, self.contact_angle_paper() - self.ring_angle);
+        let hub_phase = C::from_polar(1.0, -self.ring_angle);
+        let mut contact_phase = C::new(1.0, 0.0);
+        let mut states = Vec::with_capacity(self.z.len());
+        for n in 0..self.z.len() {
+            let force = self.generalized_force(n, &loads, contact_phase, hub_phase);
+            let state = if force == C::new(0.0, 0.0) {
+                Vector2::zeros()
+            } else {
+                self.models[n].steady_state(n, loads.omega, force).ok_or(TireError::NoEquilibrium { mode: n })?
+            };
+            states.push(state);
+            contact_phase *= contact_rotor;
+        }
+        for (n, s) in states.into_iter().enumerate() {
+            self.z[n] = s[0];
+            self.z_dot[n] = s[1];
+        }
+        Ok(())
+    }
+
+    /// Force and moment of the tire on the hub, ISO 8855. Only n = 1 loads the hub's force and
+    /// n = 0 its moment: the sidewall springs and dampers integrated over the circumference.
+    pub fn axle_load(&self) -> AxleLoad {
+        let r = self.params.radius;
+        let ring_to_fixed = C::from_polar(1.0, self.ring_angle);
+        let force = I * PI * r * (self.z[1] * self.hub_stiffness + self.z_dot[1] * self.hub_damping) * ring_to_fixed;
+        let torque =
+            2.0 * PI * r * r * (self.torsional_stiffness * self.z[0].re + self.torsional_damping * self.z_dot[0].re);
+        frame::axle_to_iso(force, torque)
+    }
+
+    /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v').
+    pub fn contact_deformation(&self) -> ContactDeformation {
+        let omega = frame::paper_omega(self.inputs.omega);
+        let rotor = C::from_polar(1.0, -(self.contact_angle_paper() - self.ring_angle));
+        let mut phase = C::new(1.0, 0.0);
+        let mut out = ContactDeformation::default();
+        for (n, (z, z_dot)) in self.z.iter().zip(&self.z_dot).enumerate() {
+            let nf = n as f64;
+            out.v += (z * phase).re;
+            out.w -= nf * (z * phase).im;
+            out.dw -= nf * ((self.displacement_rate(n, *z, *z_dot) + I * nf * omega * z) * phase).im;
+            phase *= rotor;
+        }
+        out
+    }
+
+    /// dz/dt from the generator's first row: z' itself for the exact propagator; for the
+    /// perturbation one, the time derivative of its displacement state.
+    fn displacement_rate(&self, n: usize, z: C, z_dot: C) -> C {
+        let g = self.models[n].generator();
+        g[(0, 0)] * z + g[(0, 1)] * z_dot
+    }
+
+    /// Radial displacement w [m] at each fixed-frame angle (ISO, from the downward vertical,
+    /// positive toward the front). Costs N per angle.
+    pub fn radial_displacement_at(&self, angle: f64) -> f64 {
+        let rotor = C::from_polar(1.0, -(angle - self.ring_angle));
+        let mut phase = C::new(1.0, 0.0);
+        let mut w = 0.0;
+        for (n, z) in self.z.iter().enumerate() {
+            w -= n as f64 * (z * phase).im;
+            phase *= rotor;
+        }
+        w
+    }
+
+    /// `out[k]` = radial displacement at `angles[k]`.
+    pub fn radial_profile(&self, angles: &[f64], out: &mut [f64]) {
+        for (w, &angle) in out.iter_mut().zip(angles) {
+            *w = self.radial_displacement_at(angle);
+        }
+    }
+
+    /// The modal states n = 0..=N in the rotating frame.
+    pub fn mode_states(&self) -> impl ExactSizeIterator<Item = ModeState> + '_ {
+        self.z.iter().zip(&self.z_dot).map(|(z, zd)| ModeState { a: z.re, b: z.im, a_dot: zd.re, b_dot: zd.im })
+    }
+
+    pub fn mode_state(&self, n: usize) -> ModeState {
+        let (z, zd) = (self.z[n], self.z_dot[n]);
+        ModeState { a: z.re, b: z.im, a_dot: zd.re, b_dot: zd.im }
+    }
+
+    pub fn dynamic_state(&self) -> DynamicState {
+        DynamicState {
+            time: self.time,
+            ring_angle: self.ring_angle,
+            inputs: self.inputs,
+            input_rates: self.input_rates,
+            modes: self.mode_states().collect(),
+        }
+    }
+
+    /// Restores a state from [`Self::dynamic_state`]. Rejected, leaving the tire unchanged, if
+    /// it has another number of modes or anything non-finite.
+    pub fn set_dynamic_state(&mut self, state: &DynamicState) -> Result<(), TireError> {
+        if state.modes.len() != self.z.len() {
+            return Err(TireError::InvalidState("the number of modes differs from this model's"));
+        }
+        let all_finite = [state.time, state.ring_angle].iter().all(|x| x.is_finite())
+            && state.modes.iter().all(|m| [m.a, m.b, m.a_dot, m.b_dot].iter().all(|x| x.is_finite()));
+        if !all_finite || !(0.0..TAU).contains(&state.ring_angle) {
+            return Err(TireError::InvalidState("a value is not finite or out of range"));
+        }
+        check_finite(&state.inputs)?;
+        check_finite(&state.input_rates)?;
+        self.time = state.time;
+        self.ring_angle = state.ring_angle;
+        self.inputs = state.inputs;
+        self.input_rates = state.input_rates;
+        for (n, m) in state.modes.iter().enumerate() {
+            self.z[n] = C::new(m.a, m.b);
+            self.z_dot[n] = C::new(m.a_dot, m.b_dot);
+        }
+        Ok(())
+    }
+
+    /// Sets the time (for FMI's start time) without touching the state.
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+}
