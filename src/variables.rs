@@ -117,6 +117,13 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
 ];
 
+/// Log categories of the FMU: name and description.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Lifecycle: instantiation, initialization, reset, termination"),
+    ("logStatusWarning", "Warnings, such as omega above the critical speed"),
+    ("logStatusError", "Errors: refused calls, bad input, corrupted states"),
+];
+
 /// Value of the `propagator` parameter for the perturbation solution (the default).
 pub const PROPAGATOR_PERTURBATION: i32 = 1;
 /// Value of the `propagator` parameter for the exact solution.
