@@ -6,8 +6,9 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
-cargo test --workspace
+# The FMU first: tests/fmu_import.rs and the Python tests load target/fmu/ref_tire.fmu.
 cargo run --release -q -p fmu-build >/dev/null
+cargo test --workspace
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python
 fi

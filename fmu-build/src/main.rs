@@ -1,1 +1,215 @@
-fn main() {}
+//! Builds `target/fmu/ref_tire.fmu` and writes the committed generated files.
+//!
+//! - `cargo run --release -p fmu-build`: build the release cdylib, pack the FMU, print its path last.
+//! - `cargo run -p fmu-build -- --write-generated`: rewrite `modelDescription/modelDescription.xml` and
+//!   the README's variable table, then exit.
+
+use std::fs;
+use std::io::{Cursor, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+
+use clap::Parser;
+use quick_xml::Writer;
+use quick_xml::events::{BytesText, Event};
+use ref_tire::model_description::{self, MODEL_IDENTIFIER, MODEL_NAME};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// Build the RefTire FMU (FMI 2.0 co-simulation).
+#[derive(Parser, Debug)]
+#[command(version, about)]
+struct Cli {
+    /// Rewrite modelDescription/modelDescription.xml and the README's variable table, then exit.
+    #[arg(long)]
+    write_generated: bool,
+    /// Pack the existing release library instead of running `cargo build --release` first.
+    #[arg(long)]
+    no_build: bool,
+}
+
+type Result<T> = std::result::Result<T, String>;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = if cli.write_generated { write_generated() } else { build_fmu(!cli.no_build) };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-build: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root (`fmu-build/..`).
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned())
+}
+
+fn write_generated() -> Result<()> {
+    let root = workspace_root();
+    let md = root.join("modelDescription").join("modelDescription.xml");
+    fs::create_dir_all(md.parent().unwrap_or(&root)).map_err(|e| format!("creating {}: {e}", md.display()))?;
+    write_if_changed(&md, &model_description::model_description_xml())?;
+
+    let readme = root.join("README.md");
+    let old = fs::read_to_string(&readme).map_err(|e| format!("reading {}: {e}", readme.display()))?;
+    write_if_changed(&readme, &model_description::readme_with_variable_table(&old))?;
+    Ok(())
+}
+
+fn write_if_changed(path: &Path, text: &str) -> Result<()> {
+    if fs::read_to_string(path).ok().as_deref() == Some(text) {
+        eprintln!("fmu-build: {} is up to date", path.display());
+        return Ok(());
+    }
+    fs::write(path, text).map_err(|e| format!("writing {}: {e}", path.display()))?;
+    eprintln!("fmu-build: wrote {}", path.display());
+    Ok(())
+}
+
+/// Platform folder and file name of the binary inside the FMU, and cargo's name for it.
+fn platform() -> Result<(&'static str, String, String)> {
+    let id = MODEL_IDENTIFIER;
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("linux", "x86_64") => Ok(("linux64", format!("{id}.so"), format!("lib{id}.so"))),
+        ("windows", "x86_64") => Ok(("win64", format!("{id}.dll"), format!("{id}.dll"))),
+        ("macos", "x86_64" | "aarch64") => Ok(("darwin64", format!("{id}.dylib"), format!("lib{id}.dylib"))),
+        (os, arch) => Err(format!("no FMI 2.0 platform folder for {os}/{arch}")),
+    }
+}
+
+/// The workspace's target directory, as cargo sees it (honours CARGO_TARGET_DIR and config files).
+fn target_dir(root: &Path) -> Result<PathBuf> {
+    let out = Command::new(cargo())
+        .args(["metadata", "--format-version", "1", "--no-deps", "--manifest-path"])
+        .arg(root.join("Cargo.toml"))
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("running `{} metadata`: {e}", cargo()))?;
+    if !out.status.success() {
+        return Err(format!("`cargo metadata` failed ({})", out.status));
+    }
+    let meta: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("parsing `cargo metadata` output: {e}"))?;
+    meta["target_directory"]
+        .as_str()
+        .map(PathBuf::from)
+        .ok_or_else(|| "`cargo metadata` reported no target_directory".to_owned())
+}
+
+/// `cargo build --release -p ref-tire --lib`, with `-p fmu-build` added so that features resolve as in
+/// `cargo run --release -p fmu-build` and the two builds do not invalidate each other.
+fn build_library(root: &Path) -> Result<()> {
+    eprintln!("fmu-build: cargo build --release -p ref-tire -p fmu-build --lib");
+    let status = Command::new(cargo())
+        .args(["build", "--release", "-p", "ref-tire", "-p", "fmu-build", "--lib", "--manifest-path"])
+        .arg(root.join("Cargo.toml"))
+        .status()
+        .map_err(|e| format!("running `{} build`: {e}", cargo()))?;
+    if !status.success() {
+        return Err(format!("`cargo build --release -p ref-tire --lib` failed ({status}); see the errors above"));
+    }
+    Ok(())
+}
+
+fn build_fmu(build: bool) -> Result<()> {
+    let root = workspace_root();
+    let (platform, binary_name, cargo_name) = platform()?;
+    if build {
+        build_library(&root)?;
+    }
+    let target = target_dir(&root)?;
+    let library = target.join("release").join(&cargo_name);
+    let binary = fs::read(&library).map_err(|e| {
+        format!("reading {} ({e}); build it with `cargo build --release -p ref-tire --lib`", library.display())
+    })?;
+
+    let xml = model_description::model_description_xml();
+    let committed = root.join("modelDescription").join("modelDescription.xml");
+    if fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+        eprintln!(
+            "fmu-build: warning: {} is stale; run `cargo run -p fmu-build -- --write-generated`",
+            committed.display()
+        );
+    }
+
+    let files: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".to_owned(), xml.into_bytes(), 0o644),
+        (format!("binaries/{platform}/{binary_name}"), binary, 0o755),
+        ("documentation/index.html".to_owned(), documentation_html()?.into_bytes(), 0o644),
+    ];
+    let fmu = pack(&files)?;
+
+    let out_dir = target.join("fmu");
+    fs::create_dir_all(&out_dir).map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
+    let path = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    // Write beside, then rename, so a reader never sees half an FMU.
+    let partial = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu.partial"));
+    fs::write(&partial, fmu).map_err(|e| format!("writing {}: {e}", partial.display()))?;
+    fs::rename(&partial, &path).map_err(|e| format!("renaming to {}: {e}", path.display()))?;
+    let path = fs::canonicalize(&path).unwrap_or(path);
+    eprintln!("fmu-build: GUID {}", model_description::guid());
+    println!("{}", path.display());
+    Ok(())
+}
+
+/// Zip (deflate) with fixed timestamps, so equal inputs give equal bytes.
+fn pack(files: &[(String, Vec<u8>, u32)]) -> Result<Vec<u8>> {
+    let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
+    for (name, data, mode) in files {
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(*mode);
+        zip.start_file(name.as_str(), options).map_err(|e| format!("zip entry {name}: {e}"))?;
+        zip.write_all(data).map_err(|e| format!("zip entry {name}: {e}"))?;
+    }
+    let cursor = zip.finish().map_err(|e| format!("finishing the zip: {e}"))?;
+    Ok(cursor.into_inner())
+}
+
+/// `documentation/index.html`: what the FMU is and where its documentation lives.
+fn documentation_html() -> Result<String> {
+    let err = |e: std::io::Error| format!("writing documentation/index.html: {e}");
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::DocType(BytesText::from_escaped("html"))).map_err(err)?;
+    let title = format!("{MODEL_NAME} FMU");
+    let guid = format!("GUID {}, version {}.", model_description::guid(), env!("CARGO_PKG_VERSION"));
+    w.create_element("html")
+        .with_attribute(("lang", "en"))
+        .write_inner_content(|w| {
+            w.create_element("head").write_inner_content(|w| {
+                w.create_element("meta").with_attribute(("charset", "utf-8")).write_empty()?;
+                w.create_element("title").write_text_content(BytesText::new(&title))?;
+                Ok(())
+            })?;
+            w.create_element("body").write_inner_content(|w| {
+                w.create_element("h1").write_text_content(BytesText::new(&title))?;
+                for p in [
+                    "The ring-on-elastic-foundation (REF) tire model of Wei, Nasdala and Rothert, \
+                     J. Sound Vib. 320 (2009) 145-162, as an FMI 2.0 co-simulation FMU.",
+                    "Inputs: wheel spin omega, the contact forces contact.Fz and contact.Fx, and the hub \
+                     accelerations hub.ax and hub.az. Outputs: the axle forces and moment, the contact \
+                     deformation and the radial ring profile ring.w[1..72]. See modelDescription.xml for \
+                     every variable with its unit and description.",
+                    "The README.md of the ref-tire source repository documents the model, its variable \
+                     table and how to build this FMU (cargo run --release -p fmu-build).",
+                    guid.as_str(),
+                ] {
+                    w.create_element("p").write_text_content(BytesText::new(p))?;
+                }
+                Ok(())
+            })?;
+            Ok(())
+        })
+        .map_err(err)?;
+    let mut bytes = w.into_inner();
+    bytes.push(b'\n');
+    String::from_utf8(bytes).map_err(|e| format!("documentation/index.html is not UTF-8: {e}"))
+}

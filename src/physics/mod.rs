@@ -9,6 +9,7 @@
 
 pub mod frame;
 pub mod identify;
+mod kernel;
 pub mod modal;
 pub mod params;
 pub mod phi;

@@ -1,9 +1,10 @@
 //! The REF tire: modal state, exact stepping, and outputs on demand.
 
-use super::frame::{self, AxleLoad, Inputs, PaperLoads};
+use super::frame::{self, AxleLoad, Inputs};
+use super::kernel::{ContactLoads, LoadGains, Split, StepTable, advance, contact_sums, fill_phases};
 use super::modal::{critical_speed, modal_coefficients};
 use super::params::{ParameterError, TireParameters};
-use super::propagator::{ModeModel, ModeStep, PropagatorKind};
+use super::propagator::{ModeModel, PropagatorKind};
 use nalgebra::Vector2;
 use num_complex::Complex64;
 use std::f64::consts::{PI, TAU};
@@ -102,12 +103,19 @@ pub struct RefTire {
     kind: PropagatorKind,
     models: Vec<ModeModel>,
     models_omega: f64,
-    steps: Vec<ModeStep>,
+    steps: StepTable,
     steps_key: Option<(f64, f64)>,
-    z: Vec<C>,
-    z_dot: Vec<C>,
-    z_next: Vec<C>,
-    z_dot_next: Vec<C>,
+    /// dz/dt = rate_z z + rate_z_dot z' (generator row 0) per mode, for contact.dw.
+    rate_z: Split,
+    rate_z_dot: Split,
+    gains: LoadGains,
+    z: Split,
+    z_dot: Split,
+    z_next: Split,
+    z_dot_next: Split,
+    /// e^{i n theta0} at the current time, theta0 = phi0 - Theta.
+    phase: Split,
+    phase_next: Split,
     time: f64,
     ring_angle: f64,
     inputs: Inputs,
@@ -130,17 +138,26 @@ impl RefTire {
     pub fn new(params: TireParameters, kind: PropagatorKind) -> Result<Self, TireError> {
         params.validate()?;
         let count = params.modes + 1;
+        let projection = |n: usize| if n == 0 { 0.5 } else { 1.0 } / (PI * params.radius);
         let mut tire = Self {
             params,
             kind,
             models: Vec::with_capacity(count),
             models_omega: f64::NAN,
-            steps: Vec::with_capacity(count),
+            steps: StepTable::zeros(count),
             steps_key: None,
-            z: vec![C::new(0.0, 0.0); count],
-            z_dot: vec![C::new(0.0, 0.0); count],
-            z_next: vec![C::new(0.0, 0.0); count],
-            z_dot_next: vec![C::new(0.0, 0.0); count],
+            rate_z: Split::zeros(count),
+            rate_z_dot: Split::zeros(count),
+            gains: LoadGains {
+                tangential: (0..count).map(projection).collect(),
+                radial: (0..count).map(|n| projection(n) * n as f64).collect(),
+            },
+            z: Split::zeros(count),
+            z_dot: Split::zeros(count),
+            z_next: Split::zeros(count),
+            z_dot_next: Split::zeros(count),
+            phase: Split::zeros(count),
+            phase_next: Split::zeros(count),
             time: 0.0,
             ring_angle: 0.0,
             inputs: Inputs::default(),
@@ -151,6 +168,7 @@ impl RefTire {
             torsional_damping: super::modal::modal_damping(&params, 0),
         };
         tire.rebuild_models(0.0);
+        fill_phases(tire.contact_angle() - tire.ring_angle, &mut tire.phase);
         Ok(tire)
     }
 
@@ -210,38 +228,35 @@ impl RefTire {
         self.models.clear();
         for n in 0..=self.params.modes {
             let mc = modal_coefficients(&self.params, n, omega_paper);
-            self.models.push(ModeModel::new(&mc, self.kind));
+            let model = ModeModel::new(&mc, self.kind);
+            let g = model.generator();
+            self.rate_z.set(n, g[(0, 0)]);
+            self.rate_z_dot.set(n, g[(0, 1)]);
+            self.models.push(model);
         }
         self.models_omega = omega_paper;
         self.steps_key = None;
     }
 
-    fn ensure_steps(&mut self, h: f64, omega_paper: f64) {
+    /// Builds (or reuses) the propagators for a step h at ring speed `omega_paper`. Stepping
+    /// calls this itself; call it ahead to keep the rebuild out of a timed loop.
+    pub fn prepare_step(&mut self, h: f64, omega_paper: f64) {
         if self.models_omega.to_bits() != omega_paper.to_bits() {
             self.rebuild_models(omega_paper);
         }
         if self.steps_key.is_some_and(|(kh, _)| kh.to_bits() == h.to_bits()) {
             return;
         }
-        self.steps.clear();
         for (n, model) in self.models.iter().enumerate() {
-            self.steps.push(model.step(n, omega_paper, h));
+            self.steps.set(n, &model.step(n, omega_paper, h));
         }
         self.steps_key = Some((h, omega_paper));
     }
 
-    /// The load-frame generalized force P_n of Eq. 14/21 for a radial and a tangential point
-    /// load at phi0 (projection factor 1/(pi r), 1/(2 pi r) for n = 0), with the inertial load
-    /// i m_1 a of an accelerating hub on n = 1. `contact_phase` = e^{i n theta0}; `hub_phase` =
-    /// e^{-i Theta}. The result is the rotating-frame force e^{-i n Theta} P_n.
-    fn generalized_force(&self, n: usize, loads: &PaperLoads, contact_phase: C, hub_phase: C) -> C {
-        let projection = if n == 0 { 0.5 } else { 1.0 } / (PI * self.params.radius);
-        let mut force = contact_phase * C::new(loads.tangential, n as f64 * loads.radial) * projection;
-        if n == 1 {
-            let ring_mass = self.models[1].mass();
-            force += hub_phase * I * ring_mass * loads.hub_acceleration;
-        }
-        force
+    /// The inertial load of an accelerating hub, i m_1 a (rotating frame: times e^{-i Theta}),
+    /// on n = 1 only (Eq. 14 with a uniform body force).
+    fn hub_load(&self, hub_acceleration: C, ring_angle: f64) -> C {
+        I * self.models[1].mass() * hub_acceleration * C::from_polar(1.0, -ring_angle)
     }
 
     /// Advances the state by h with the exact propagator. On error the state is unchanged.
@@ -253,46 +268,57 @@ impl RefTire {
         check_finite(&end_inputs)?;
         let start = frame::to_paper(&self.inputs);
         let end = frame::to_paper(&end_inputs);
-        let ramp = PaperLoads {
-            omega: start.omega,
-            radial: end.radial - start.radial,
-            tangential: end.tangential - start.tangential,
-            hub_acceleration: end.hub_acceleration - start.hub_acceleration,
-        };
-        self.ensure_steps(h, start.omega);
+        self.prepare_step(h, start.omega);
         let ring_angle = (self.ring_angle + start.omega * h).rem_euclid(TAU);
-        let contact_rotor = C::from_polar(1.0, self.contact_angle_paper() - ring_angle);
-        let hub_phase = C::from_polar(1.0, -ring_angle);
-        let mut contact_phase = C::new(1.0, 0.0);
-        let mut finite = true;
-        for n in 0..self.steps.len() {
-            let s = &self.steps[n];
-            let hold = self.generalized_force(n, &start, contact_phase, hub_phase);
-            let change = self.generalized_force(n, &ramp, contact_phase, hub_phase);
-            let next = s.transition * Vector2::new(self.z[n], self.z_dot[n]) + s.hold * hold + s.ramp * change;
-            finite &= next[0].is_finite() && next[1].is_finite();
-            self.z_next[n] = next[0];
-            self.z_dot_next[n] = next[1];
-            contact_phase *= contact_rotor;
+        fill_phases(self.contact_angle() - ring_angle, &mut self.phase_next);
+        let loads = ContactLoads {
+            tangential: start.tangential,
+            radial: start.radial,
+            tangential_change: end.tangential - start.tangential,
+            radial_change: end.radial - start.radial,
+        };
+        let mut finite = advance(
+            &self.z,
+            &self.z_dot,
+            &mut self.z_next,
+            &mut self.z_dot_next,
+            &self.steps,
+            &self.phase_next,
+            &self.gains,
+            &loads,
+        );
+        if start.hub_acceleration != C::new(0.0, 0.0) || end.hub_acceleration != start.hub_acceleration {
+            let hold = self.hub_load(start.hub_acceleration, ring_angle);
+            let ramp = self.hub_load(end.hub_acceleration - start.hub_acceleration, ring_angle);
+            let s = &self.steps;
+            let z1 = self.z_next.get(1) + s.h0.get(1) * hold + s.r0.get(1) * ramp;
+            let z1_dot = self.z_dot_next.get(1) + s.h1.get(1) * hold + s.r1.get(1) * ramp;
+            finite &= z1.is_finite() && z1_dot.is_finite();
+            self.z_next.set(1, z1);
+            self.z_dot_next.set(1, z1_dot);
         }
         if !finite {
             return Err(TireError::Diverged { time: self.time });
         }
         std::mem::swap(&mut self.z, &mut self.z_next);
         std::mem::swap(&mut self.z_dot, &mut self.z_dot_next);
+        std::mem::swap(&mut self.phase, &mut self.phase_next);
         self.ring_angle = ring_angle;
         self.time += h;
         self.inputs = end_inputs;
         Ok(())
     }
 
-    fn contact_angle_paper(&self) -> f64 {
+    /// phi0 in the paper's frame (the same angle as in ISO 8855; see [`frame`]).
+    fn contact_angle(&self) -> f64 {
         self.params.contact_angle
     }
 
     /// Puts every mode at rest.
     pub fn set_at_rest(&mut self) {
-        self.z.iter_mut().chain(self.z_dot.iter_mut()).for_each(|x| *x = C::new(0.0, 0.0));
+        for s in [&mut self.z, &mut self.z_dot] {
+            s.fill_zero();
+        }
     }
 
     /// Puts every mode in the steady state of the current propagator under the current inputs,
@@ -302,23 +328,21 @@ impl RefTire {
         if self.models_omega.to_bits() != loads.omega.to_bits() {
             self.rebuild_models(loads.omega);
         }
-        let contact_rotor = C::from_polar(1.0, self.contact_angle_paper() - self.ring_angle);
-        let hub_phase = C::from_polar(1.0, -self.ring_angle);
-        let mut contact_phase = C::new(1.0, 0.0);
-        let mut states = Vec::with_capacity(self.z.len());
-        for n in 0..self.z.len() {
-            let force = self.generalized_force(n, &loads, contact_phase, hub_phase);
+        let mut states = Vec::with_capacity(self.z.re.len());
+        for n in 0..self.z.re.len() {
+            let contact = self.phase.get(n)
+                * C::new(self.gains.tangential[n] * loads.tangential, self.gains.radial[n] * loads.radial);
+            let force = if n == 1 { contact + self.hub_load(loads.hub_acceleration, self.ring_angle) } else { contact };
             let state = if force == C::new(0.0, 0.0) {
                 Vector2::zeros()
             } else {
                 self.models[n].steady_state(n, loads.omega, force).ok_or(TireError::NoEquilibrium { mode: n })?
             };
             states.push(state);
-            contact_phase *= contact_rotor;
         }
         for (n, s) in states.into_iter().enumerate() {
-            self.z[n] = s[0];
-            self.z_dot[n] = s[1];
+            self.z.set(n, s[0]);
+            self.z_dot.set(n, s[1]);
         }
         Ok(())
     }
@@ -328,43 +352,28 @@ impl RefTire {
     pub fn axle_load(&self) -> AxleLoad {
         let r = self.params.radius;
         let ring_to_fixed = C::from_polar(1.0, self.ring_angle);
-        let force = I * PI * r * (self.z[1] * self.hub_stiffness + self.z_dot[1] * self.hub_damping) * ring_to_fixed;
+        let (z1, z1_dot) = (self.z.get(1), self.z_dot.get(1));
+        let force = I * PI * r * (z1 * self.hub_stiffness + z1_dot * self.hub_damping) * ring_to_fixed;
         let torque =
-            2.0 * PI * r * r * (self.torsional_stiffness * self.z[0].re + self.torsional_damping * self.z_dot[0].re);
+            2.0 * PI * r * r * (self.torsional_stiffness * self.z.re[0] + self.torsional_damping * self.z_dot.re[0]);
         frame::axle_to_iso(force, torque)
     }
 
     /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v').
     pub fn contact_deformation(&self) -> ContactDeformation {
         let omega = frame::paper_omega(self.inputs.omega);
-        let rotor = C::from_polar(1.0, -(self.contact_angle_paper() - self.ring_angle));
-        let mut phase = C::new(1.0, 0.0);
-        let mut out = ContactDeformation::default();
-        for (n, (z, z_dot)) in self.z.iter().zip(&self.z_dot).enumerate() {
-            let nf = n as f64;
-            out.v += (z * phase).re;
-            out.w -= nf * (z * phase).im;
-            out.dw -= nf * ((self.displacement_rate(n, *z, *z_dot) + I * nf * omega * z) * phase).im;
-            phase *= rotor;
-        }
-        out
+        let (w, v, dw) = contact_sums(&self.z, &self.z_dot, &self.phase, &self.rate_z, &self.rate_z_dot, omega);
+        ContactDeformation { w, v, dw }
     }
 
-    /// dz/dt from the generator's first row: z' itself for the exact propagator; for the
-    /// perturbation one, the time derivative of its displacement state.
-    fn displacement_rate(&self, n: usize, z: C, z_dot: C) -> C {
-        let g = self.models[n].generator();
-        g[(0, 0)] * z + g[(0, 1)] * z_dot
-    }
-
-    /// Radial displacement w [m] at each fixed-frame angle (ISO, from the downward vertical,
+    /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
     /// positive toward the front). Costs N per angle.
     pub fn radial_displacement_at(&self, angle: f64) -> f64 {
         let rotor = C::from_polar(1.0, -(angle - self.ring_angle));
         let mut phase = C::new(1.0, 0.0);
         let mut w = 0.0;
-        for (n, z) in self.z.iter().enumerate() {
-            w -= n as f64 * (z * phase).im;
+        for n in 0..self.z.re.len() {
+            w -= n as f64 * (self.z.get(n) * phase).im;
             phase *= rotor;
         }
         w
@@ -379,12 +388,11 @@ impl RefTire {
 
     /// The modal states n = 0..=N in the rotating frame.
     pub fn mode_states(&self) -> impl ExactSizeIterator<Item = ModeState> + '_ {
-        self.z.iter().zip(&self.z_dot).map(|(z, zd)| ModeState { a: z.re, b: z.im, a_dot: zd.re, b_dot: zd.im })
+        (0..self.z.re.len()).map(|n| self.mode_state(n))
     }
 
     pub fn mode_state(&self, n: usize) -> ModeState {
-        let (z, zd) = (self.z[n], self.z_dot[n]);
-        ModeState { a: z.re, b: z.im, a_dot: zd.re, b_dot: zd.im }
+        ModeState { a: self.z.re[n], b: self.z.im[n], a_dot: self.z_dot.re[n], b_dot: self.z_dot.im[n] }
     }
 
     pub fn dynamic_state(&self) -> DynamicState {
@@ -400,7 +408,7 @@ impl RefTire {
     /// Restores a state from [`Self::dynamic_state`]. Rejected, leaving the tire unchanged, if
     /// it has another number of modes or anything non-finite.
     pub fn set_dynamic_state(&mut self, state: &DynamicState) -> Result<(), TireError> {
-        if state.modes.len() != self.z.len() {
+        if state.modes.len() != self.z.re.len() {
             return Err(TireError::InvalidState("the number of modes differs from this model's"));
         }
         let all_finite = [state.time, state.ring_angle].iter().all(|x| x.is_finite())
@@ -415,9 +423,10 @@ impl RefTire {
         self.inputs = state.inputs;
         self.input_rates = state.input_rates;
         for (n, m) in state.modes.iter().enumerate() {
-            self.z[n] = C::new(m.a, m.b);
-            self.z_dot[n] = C::new(m.a_dot, m.b_dot);
+            self.z.set(n, C::new(m.a, m.b));
+            self.z_dot.set(n, C::new(m.a_dot, m.b_dot));
         }
+        fill_phases(self.contact_angle() - self.ring_angle, &mut self.phase);
         Ok(())
     }
 

@@ -1,0 +1,110 @@
+//! A copy of the importer's logger callback, with loggingOn and the log categories.
+
+use crate::variables::LOG_CATEGORIES;
+use fmi_sys::fmi2::{
+    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error,
+    fmi2Status_fmi2Fatal, fmi2Status_fmi2Warning,
+};
+use std::ffi::CString;
+
+/// A log category of [`LOG_CATEGORIES`], by index.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    Warning = 1,
+    Error = 2,
+}
+
+impl Category {
+    fn name(self) -> &'static str {
+        LOG_CATEGORIES[self as usize].0
+    }
+
+    fn of_status(status: fmi2Status) -> Self {
+        match status {
+            s if s == fmi2Status_fmi2Error || s == fmi2Status_fmi2Fatal => Category::Error,
+            s if s == fmi2Status_fmi2Warning || s == fmi2Status_fmi2Discard => Category::Warning,
+            _ => Category::Events,
+        }
+    }
+}
+
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    logging_on: bool,
+    enabled: [bool; LOG_CATEGORIES.len()],
+}
+
+/// Text safe to pass through C: interior NULs would cut it, so they are replaced.
+fn c_text(text: &str) -> CString {
+    CString::new(text.replace('\0', "?")).unwrap_or_default()
+}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            callback,
+            environment,
+            instance_name: c_text(instance_name),
+            logging_on,
+            enabled: [true; LOG_CATEGORIES.len()],
+        }
+    }
+
+    /// fmi2SetDebugLogging. No categories: all follow `logging_on`. Categories with `logging_on`:
+    /// only those are logged. Categories without it: those are switched off.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Result<(), String> {
+        let mut listed = [false; LOG_CATEGORIES.len()];
+        for name in categories {
+            let index = LOG_CATEGORIES
+                .iter()
+                .position(|(c, _)| c == name)
+                .ok_or_else(|| format!("unknown log category \"{name}\""))?;
+            listed[index] = true;
+        }
+        if categories.is_empty() {
+            self.logging_on = logging_on;
+            self.enabled = [true; LOG_CATEGORIES.len()];
+        } else if logging_on {
+            self.logging_on = true;
+            self.enabled = listed;
+        } else {
+            for (enabled, listed) in self.enabled.iter_mut().zip(listed) {
+                *enabled &= !listed;
+            }
+        }
+        Ok(())
+    }
+
+    /// Errors are always reported; warnings and events only with loggingOn and their category on.
+    pub fn log(&self, status: fmi2Status, message: &str) {
+        let category = Category::of_status(status);
+        let wanted = category == Category::Error || (self.logging_on && self.enabled[category as usize]);
+        let Some(callback) = self.callback else { return };
+        if !wanted {
+            return;
+        }
+        let category_text = c_text(category.name());
+        let message_text = c_text(message);
+        // SAFETY: the callback is the importer's fmi2CallbackLogger, given at fmi2Instantiate; every
+        // string is a valid NUL-terminated CString that outlives the call, and the format is the
+        // constant "%s" with exactly one string argument, so user text is never a format string.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                category_text.as_ptr(),
+                c"%s".as_ptr(),
+                message_text.as_ptr(),
+            );
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! The FMI 2.0 co-simulation layer: a thin C boundary ([`exports`]) over one safe instance type.
+
+pub mod exports;
+mod instance;
+mod logger;
+mod snapshot;
+
+pub use instance::FmiState;
