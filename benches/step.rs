@@ -1,23 +1,359 @@
-use criterion::{Criterion, criterion_group, criterion_main};
+//! Step cost of the exact propagators, the bare kernel they are measured against, the C ABI path,
+//! propagator rebuilds, and direct integration to the same accuracy. Inputs are seeded.
+//! Results and the machine are recorded in docs/performance.md.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use fmi_sys::fmi2::*;
+use ode_solvers::{DVector, Dop853, OutputType, System};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use ref_tire::fmi::exports::*;
+use ref_tire::physics::modal::{ModalCoefficients, modal_coefficients};
 use ref_tire::physics::{Inputs, PropagatorKind, RefTire, TireParameters};
+use ref_tire::variables::{PROFILE_POINTS, variables};
+use std::f64::consts::{PI, TAU};
 use std::hint::black_box;
+use std::time::Duration;
+
+const H: f64 = 1e-4;
+const MODES: [usize; 4] = [1, 30, 100, 500];
+
+/// 1024 seeded contact loads around the paper's 10 kN, cycled through by the benchmarks.
+fn seeded_loads() -> Vec<Inputs> {
+    let mut rng = StdRng::seed_from_u64(2009);
+    (0..1024)
+        .map(|_| Inputs {
+            contact_fz: 1e4 + rng.random_range(-2e3..2e3),
+            contact_fx: rng.random_range(-5e2..5e2),
+            ..Inputs::paper_case()
+        })
+        .collect()
+}
+
+fn tire(modes: usize) -> RefTire {
+    let p = TireParameters { modes, ..Default::default() };
+    let mut t = RefTire::new(p, PropagatorKind::Perturbation).unwrap();
+    t.set_inputs(Inputs::paper_case()).unwrap();
+    t.step(H).unwrap();
+    t
+}
 
 fn step_cost(c: &mut Criterion) {
-    for n in [1usize, 30, 100, 500] {
-        let p = TireParameters { modes: n, ..Default::default() };
-        let mut tire = RefTire::new(p, PropagatorKind::Perturbation).unwrap();
-        tire.set_inputs(Inputs::paper_case()).unwrap();
-        tire.step(1e-4).unwrap();
-        c.bench_function(&format!("step_only/{n}"), |b| {
+    let loads = seeded_loads();
+    let angles: Vec<f64> = (0..PROFILE_POINTS).map(|k| TAU * k as f64 / PROFILE_POINTS as f64).collect();
+    let mut group = c.benchmark_group("step");
+    for n in MODES {
+        let mut t = tire(n);
+        let mut k = 0;
+        group.bench_function(BenchmarkId::new("scalar_outputs", n), |b| {
             b.iter(|| {
-                tire.step(1e-4).unwrap();
+                t.set_inputs(loads[k & 1023]).unwrap();
+                k += 1;
+                t.step(H).unwrap();
+                black_box((t.axle_load(), t.contact_deformation()))
             })
         });
-        c.bench_function(&format!("outputs_only/{n}"), |b| {
-            b.iter(|| black_box((tire.axle_load(), tire.contact_deformation())))
+        let mut profile = [0.0; PROFILE_POINTS];
+        group.bench_function(BenchmarkId::new("with_profile", n), |b| {
+            b.iter(|| {
+                t.set_inputs(loads[k & 1023]).unwrap();
+                k += 1;
+                t.step(H).unwrap();
+                t.radial_profile(&angles, &mut profile);
+                black_box((t.axle_load(), t.contact_deformation(), profile[0], profile[PROFILE_POINTS - 1]))
+            })
         });
+    }
+    group.finish();
+}
+
+/// The least arithmetic an exact discrete propagator needs: per mode a 4x4 real state update
+/// plus an input term (two inputs), on split arrays like the model's.
+struct BareKernel {
+    phi: Vec<[f64; 16]>,
+    gain: Vec<[f64; 8]>,
+    x: Vec<[f64; 4]>,
+    out: Vec<[f64; 4]>,
+}
+
+impl BareKernel {
+    fn new(modes: usize) -> Self {
+        let mut rng = StdRng::seed_from_u64(7);
+        let mut r = |scale: f64| rng.random_range(-scale..scale);
+        let count = modes + 1;
+        Self {
+            phi: (0..count).map(|_| std::array::from_fn(|_| r(0.25))).collect(),
+            gain: (0..count).map(|_| std::array::from_fn(|_| r(1e-6))).collect(),
+            x: (0..count).map(|_| std::array::from_fn(|_| r(1e-3))).collect(),
+            out: vec![[0.0; 4]; count],
+        }
+    }
+
+    fn step(&mut self, u0: f64, u1: f64) {
+        for ((x, out), (p, g)) in self.x.iter().zip(self.out.iter_mut()).zip(self.phi.iter().zip(&self.gain)) {
+            for i in 0..4 {
+                out[i] = p[4 * i] * x[0]
+                    + p[4 * i + 1] * x[1]
+                    + p[4 * i + 2] * x[2]
+                    + p[4 * i + 3] * x[3]
+                    + g[2 * i] * u0
+                    + g[2 * i + 1] * u1;
+            }
+        }
+        std::mem::swap(&mut self.x, &mut self.out);
     }
 }
 
-criterion_group!(benches, step_cost);
+fn bare_kernel(c: &mut Criterion) {
+    let loads = seeded_loads();
+    let mut group = c.benchmark_group("bare_kernel");
+    for n in [1, 30, 100, 200, 500] {
+        let mut kernel = BareKernel::new(n);
+        let mut k = 0;
+        group.bench_function(BenchmarkId::from_parameter(n), |b| {
+            b.iter(|| {
+                let load = loads[k & 1023];
+                k += 1;
+                kernel.step(load.contact_fz, load.contact_fx);
+                black_box(&kernel.x[1]);
+            })
+        });
+    }
+    group.finish();
+}
+
+/// fmi2SetReal (inputs) + fmi2DoStep + fmi2GetReal (axle force, contact deformation) through
+/// the exported C functions, as an importer calls them.
+fn through_c_abi(c: &mut Criterion) {
+    let loads = seeded_loads();
+    let vr = |name: &str| variables().iter().find(|v| v.name == name).unwrap().value_reference;
+    let inputs = [vr("contact.Fz"), vr("contact.Fx")];
+    let outputs = [vr("axle.Fx"), vr("axle.Fz"), vr("axle.My"), vr("contact.w"), vr("contact.v"), vr("contact.dw")];
+    let callbacks = fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = std::ffi::CString::new(ref_tire::model_description::guid()).unwrap();
+    let mut group = c.benchmark_group("fmi2DoStep_and_fmi2GetReal");
+    for n in [1i32, 30, 100, 200, 500] {
+        // SAFETY: valid strings, callbacks that outlive the instance, value references from the
+        // table, arrays of the stated lengths; the instance is freed at the end.
+        unsafe {
+            let fmu = fmi2Instantiate(
+                c"bench".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                0,
+                0,
+            );
+            let modes_vr = vr("modes");
+            assert_eq!(fmi2SetInteger(fmu, &modes_vr, 1, &n), fmi2Status_fmi2OK);
+            fmi2SetupExperiment(fmu, 0, 0.0, 0.0, 0, 0.0);
+            fmi2EnterInitializationMode(fmu);
+            fmi2ExitInitializationMode(fmu);
+            let mut t = 0.0;
+            let mut k = 0;
+            let mut values = [0.0; 6];
+            group.bench_function(BenchmarkId::from_parameter(n), |b| {
+                b.iter(|| {
+                    let load = loads[k & 1023];
+                    k += 1;
+                    fmi2SetReal(fmu, inputs.as_ptr(), 2, [load.contact_fz, load.contact_fx].as_ptr());
+                    fmi2DoStep(fmu, t, H, 1);
+                    t += H;
+                    fmi2GetReal(fmu, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
+                    black_box(&values);
+                })
+            });
+            fmi2FreeInstance(fmu);
+        }
+    }
+    group.finish();
+}
+
+fn rebuild(c: &mut Criterion) {
+    let mut group = c.benchmark_group("rebuild");
+    for n in [30, 200] {
+        let mut t = tire(n);
+        let mut omega = 200.0;
+        group.bench_function(BenchmarkId::new("new_omega", n), |b| {
+            b.iter(|| {
+                omega = if omega == 200.0 { 201.0 } else { 200.0 };
+                t.prepare_step(H, -omega);
+            })
+        });
+        let mut h = H;
+        group.bench_function(BenchmarkId::new("new_h", n), |b| {
+            b.iter(|| {
+                h = if h == H { 2.0 * H } else { H };
+                t.prepare_step(h, -200.0);
+            })
+        });
+    }
+    group.finish();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Direct integration of Eq. 28 for the paper's case (N = 30, 0.2 s), to 1e-6 relative on contact.w.
+
+const STOP: f64 = 0.2;
+const OMEGA_PAPER: f64 = -200.0;
+const LOAD: f64 = 1e4;
+
+struct Eq28 {
+    modes: Vec<ModalCoefficients>,
+    radius: f64,
+}
+
+impl Eq28 {
+    fn new() -> Self {
+        let p = TireParameters::default();
+        Self { modes: (0..=p.modes).map(|n| modal_coefficients(&p, n, OMEGA_PAPER)).collect(), radius: p.radius }
+    }
+
+    fn contact_w(&self, t: f64, y: &DVector<f64>) -> f64 {
+        let theta0 = -OMEGA_PAPER * t;
+        (1..self.modes.len())
+            .map(|n| {
+                let (s, c) = (n as f64 * theta0).sin_cos();
+                n as f64 * (y[4 * n] * s - y[4 * n + 1] * c)
+            })
+            .sum()
+    }
+}
+
+impl System<f64, DVector<f64>> for Eq28 {
+    /// y = (a_n, b_n, a_n', b_n') per mode; radial load f at theta0 = -Omega t (Eq. 21).
+    fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        let theta0 = -OMEGA_PAPER * t;
+        for (n, m) in self.modes.iter().enumerate() {
+            let (s, c) = (n as f64 * theta0).sin_cos();
+            let amplitude = n as f64 * LOAD / (PI * self.radius);
+            let (xi, zeta) = (-amplitude * s, amplitude * c);
+            let (a, b, da, db) = (y[4 * n], y[4 * n + 1], y[4 * n + 2], y[4 * n + 3]);
+            dy[4 * n] = da;
+            dy[4 * n + 1] = db;
+            dy[4 * n + 2] = (xi - m.damping * da - m.gyroscopic * db - m.stiffness * a) / m.mass;
+            dy[4 * n + 3] = (zeta - m.damping * db + m.gyroscopic * da - m.stiffness * b) / m.mass;
+        }
+    }
+}
+
+/// contact.w every H over 0.2 s from the exact propagator.
+fn exact_trace() -> Vec<f64> {
+    let mut t = RefTire::new(TireParameters::default(), PropagatorKind::Exact).unwrap();
+    t.set_inputs(Inputs::paper_case()).unwrap();
+    let steps = (STOP / H).round() as usize;
+    (0..steps)
+        .map(|_| {
+            t.step(H).unwrap();
+            t.contact_deformation().w
+        })
+        .collect()
+}
+
+fn relative_error(trace: &[f64], reference: &[f64]) -> f64 {
+    let scale = reference.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    trace.iter().zip(reference).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / scale
+}
+
+fn rk4_trace(substeps: usize) -> Vec<f64> {
+    let system = Eq28::new();
+    let len = 4 * system.modes.len();
+    let mut y = DVector::zeros(len);
+    let (mut k1, mut k2, mut k3, mut k4) = (y.clone(), y.clone(), y.clone(), y.clone());
+    let dt = H / substeps as f64;
+    (1..=(STOP / H).round() as usize)
+        .map(|k| {
+            for s in 0..substeps {
+                let t = (k - 1) as f64 * H + s as f64 * dt;
+                system.system(t, &y, &mut k1);
+                system.system(t + dt / 2.0, &(&y + &k1 * (dt / 2.0)), &mut k2);
+                system.system(t + dt / 2.0, &(&y + &k2 * (dt / 2.0)), &mut k3);
+                system.system(t + dt, &(&y + &k3 * dt), &mut k4);
+                y += (&k1 + &k2 * 2.0 + &k3 * 2.0 + &k4) * (dt / 6.0);
+            }
+            system.contact_w(k as f64 * H, &y)
+        })
+        .collect()
+}
+
+/// DOP853 (ode_solvers), stopped at every communication point (every H) as an FMU with an
+/// internal integrator must be, with sparse output: its dense output is wrong by orders of magnitude
+/// on this problem (see docs/performance.md).
+fn dop853_trace(tolerance: f64) -> Vec<f64> {
+    let system = Eq28::new();
+    let mut y = DVector::zeros(4 * system.modes.len());
+    (1..=(STOP / H).round() as usize)
+        .map(|k| {
+            let t0 = (k - 1) as f64 * H;
+            let mut solver = Dop853::from_param(
+                Eq28::new(),
+                t0,
+                t0 + H,
+                0.0,
+                y.clone(),
+                tolerance,
+                tolerance * 1e-3,
+                0.9,
+                0.0,
+                0.333,
+                6.0,
+                H,
+                0.0,
+                10_000_000,
+                u32::MAX, // no stiffness test: the high modes are resolved, not stiff-solved
+                OutputType::Sparse,
+            );
+            solver.integrate().unwrap();
+            y = solver.results().get().1.last().unwrap().clone();
+            system.contact_w(k as f64 * H, &y)
+        })
+        .collect()
+}
+
+fn direct_integration(c: &mut Criterion) {
+    let reference = exact_trace();
+    // Coarsest settings that reach 1e-6 relative on contact.w (searched before timing).
+    let rk4_substeps = [10, 20, 40, 80, 160]
+        .into_iter()
+        .find(|&s| relative_error(&rk4_trace(s), &reference) < 1e-6)
+        .expect("RK4 reaches 1e-6");
+    let dop_tol = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10]
+        .into_iter()
+        .find(|&tol| {
+            let trace = dop853_trace(tol);
+            trace.len() == reference.len() && relative_error(&trace, &reference) < 1e-6
+        })
+        .expect("DOP853 reaches 1e-6");
+    eprintln!(
+        "direct integration to 1e-6: RK4 dt = {:e} s (error {:.2e}); DOP853 rtol = {dop_tol:e} (error {:.2e})",
+        H / rk4_substeps as f64,
+        relative_error(&rk4_trace(rk4_substeps), &reference),
+        relative_error(&dop853_trace(dop_tol), &reference)
+    );
+    let mut group = c.benchmark_group("paper_case_0.2s_N30");
+    group.sample_size(10).measurement_time(Duration::from_secs(20));
+    group.bench_function("exact_propagator", |b| b.iter(|| black_box(exact_trace())));
+    group.bench_function("perturbation_propagator", |b| {
+        b.iter(|| {
+            let mut t = RefTire::new(TireParameters::default(), PropagatorKind::Perturbation).unwrap();
+            t.set_inputs(Inputs::paper_case()).unwrap();
+            for _ in 0..(STOP / H).round() as usize {
+                t.step(H).unwrap();
+                black_box(t.contact_deformation().w);
+            }
+        })
+    });
+    group.bench_function("rk4", |b| b.iter(|| black_box(rk4_trace(rk4_substeps))));
+    group.bench_function("dop853", |b| b.iter(|| black_box(dop853_trace(dop_tol))));
+    group.finish();
+}
+
+criterion_group!(benches, step_cost, bare_kernel, through_c_abi, rebuild, direct_integration);
 criterion_main!(benches);

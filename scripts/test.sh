@@ -8,6 +8,8 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 # The FMU first: tests/fmu_import.rs and the Python tests load target/fmu/ref_tire.fmu.
 cargo run --release -q -p fmu-build >/dev/null
+# The physics core's outputs, which the Python tests compare the FMU with.
+cargo build --release -q --example reference
 cargo test --workspace
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python

@@ -69,6 +69,26 @@ pub fn guid_with(vars: &[Variable]) -> Result<String, TableError> {
     Ok(guid_of(vars))
 }
 
+/// The `description` of an FMU built from a parameter file: the model's, naming the tire.
+pub fn tire_description(tire: &str) -> String {
+    format!("{}, with the parameters of the tire {tire}", env!("CARGO_PKG_DESCRIPTION"))
+}
+
+/// `modelDescription.xml` and GUID of an FMU built from a parameter file: the default table with
+/// the parameter start values of `params`, and [`tire_description`] of `tire`. `fmu-build --params`
+/// writes it, and `fmi2Instantiate` derives the same GUID from the FMU's `resources/params.json`.
+pub fn for_tire(tire: &str, params: &crate::physics::TireParameters) -> Result<(String, String), TableError> {
+    if !matches!(params.damping, crate::physics::Damping::ModalRatio(_)) {
+        let problem = "distributed damping has no FMU variable (only damping.zeta)".into();
+        return Err(TableError { variable: "damping.zeta".into(), problem });
+    }
+    let vars = crate::variables::variables_with_parameters(params);
+    check_table(&vars)?;
+    let description = tire_description(tire);
+    let guid = guid_described(&vars, &description);
+    Ok((render_described(&vars, &guid, &description), guid))
+}
+
 /// Checks what the FMI 2.0 rules need of the table: value reference = index, unique names, declared
 /// units, start values where required (and only there), finite reals, integer starts within bounds.
 pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
@@ -188,14 +208,22 @@ fn readme_table_span(readme: &str) -> Option<(usize, usize)> {
 }
 
 fn guid_of(vars: &[Variable]) -> String {
-    let content = render(vars, PLACEHOLDER_GUID);
+    guid_described(vars, env!("CARGO_PKG_DESCRIPTION"))
+}
+
+fn guid_described(vars: &[Variable], description: &str) -> String {
+    let content = render_described(vars, PLACEHOLDER_GUID, description);
     format!("{{{}}}", Uuid::new_v5(&Uuid::NAMESPACE_URL, content.as_bytes()).hyphenated())
 }
 
 fn render(vars: &[Variable], guid: &str) -> String {
+    render_described(vars, guid, env!("CARGO_PKG_DESCRIPTION"))
+}
+
+fn render_described(vars: &[Variable], guid: &str, description: &str) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     // Writing into a Vec<u8> cannot fail.
-    write_document(&mut w, vars, guid).expect("writing XML into a Vec cannot fail");
+    write_document(&mut w, vars, guid, description).expect("writing XML into a Vec cannot fail");
     let mut bytes = w.into_inner();
     bytes.push(b'\n');
     // All input is `str`, so the output is UTF-8 and the conversion is lossless.
@@ -204,7 +232,7 @@ fn render(vars: &[Variable], guid: &str) -> String {
 
 type W = Writer<Vec<u8>>;
 
-fn write_document(w: &mut W, vars: &[Variable], guid: &str) -> std::io::Result<()> {
+fn write_document(w: &mut W, vars: &[Variable], guid: &str, description: &str) -> std::io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     w.write_event(Event::Comment(BytesText::new(
         " Generated from src/variables.rs by fmu-build (option write-generated); do not edit. ",
@@ -215,7 +243,7 @@ fn write_document(w: &mut W, vars: &[Variable], guid: &str) -> std::io::Result<(
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_NAME),
             ("guid", guid),
-            ("description", env!("CARGO_PKG_DESCRIPTION")),
+            ("description", description),
             ("version", env!("CARGO_PKG_VERSION")),
             ("license", env!("CARGO_PKG_LICENSE")),
             ("generationTool", "ref-tire fmu-build"),
@@ -335,18 +363,23 @@ fn write_variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
 }
 
 fn write_model_structure(w: &mut W, vars: &[Variable]) -> std::io::Result<()> {
-    // ScalarVariable indices are 1-based positions in ModelVariables.
-    let unknowns = |w: &mut W, pick: &dyn Fn(&Variable) -> bool| -> std::io::Result<()> {
+    // ScalarVariable indices are 1-based positions in ModelVariables. Outputs are functions of
+    // the state alone (inputs act through the next step), so they declare no direct dependency:
+    // an importer sees no algebraic loop through the tire.
+    let unknowns = |w: &mut W, pick: &dyn Fn(&Variable) -> bool, no_feedthrough: bool| -> std::io::Result<()> {
         for (i, _) in vars.iter().enumerate().filter(|(_, v)| pick(v)) {
             let index = (i + 1).to_string();
-            w.create_element("Unknown").with_attribute(("index", index.as_str())).write_empty()?;
+            let element = w.create_element("Unknown").with_attribute(("index", index.as_str()));
+            let element = if no_feedthrough { element.with_attribute(("dependencies", "")) } else { element };
+            element.write_empty()?;
         }
         Ok(())
     };
     w.create_element("ModelStructure").write_inner_content(|w| {
-        w.create_element("Outputs").write_inner_content(|w| unknowns(w, &|v| v.causality == Causality::Output))?;
+        w.create_element("Outputs")
+            .write_inner_content(|w| unknowns(w, &|v| v.causality == Causality::Output, true))?;
         w.create_element("InitialUnknowns")
-            .write_inner_content(|w| unknowns(w, &|v| initial(v.causality).is_some()))?;
+            .write_inner_content(|w| unknowns(w, &|v| initial(v.causality).is_some(), false))?;
         Ok(())
     })?;
     Ok(())

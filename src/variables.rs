@@ -142,9 +142,14 @@ fn real(
 
 /// The variable table, in value-reference order.
 pub fn variables() -> Vec<Variable> {
+    variables_with_parameters(&crate::physics::TireParameters::default())
+}
+
+/// The variable table with the tire parameters' start values taken from `d` (a parameter file's
+/// FMU); everything else is as in [`variables`].
+pub fn variables_with_parameters(d: &crate::physics::TireParameters) -> Vec<Variable> {
     use Binding as B;
     use Causality::*;
-    let d = crate::physics::TireParameters::default();
     let paper = crate::physics::Inputs::paper_case();
     let zeta = match d.damping {
         crate::physics::Damping::ModalRatio(z) => z,

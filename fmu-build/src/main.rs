@@ -3,6 +3,10 @@
 //! - `cargo run --release -p fmu-build`: build the release cdylib, pack the FMU, print its path last.
 //! - `cargo run -p fmu-build -- --write-generated`: rewrite `modelDescription/modelDescription.xml` and
 //!   the README's variable table, then exit.
+//! - `cargo run --release -p fmu-build -- --params params/X.json`: an FMU whose parameter start values
+//!   come from the parameter file, written to `target/fmu/X/ref_tire.fmu`. It carries the file as
+//!   `resources/params.json`; its GUID is derived from it (`model_description::for_tire`), and the same
+//!   binary accepts it at fmi2Instantiate (see `docs/parameter-files.md`).
 
 use std::fs;
 use std::io::{Cursor, Write};
@@ -12,7 +16,9 @@ use std::process::{Command, ExitCode, Stdio};
 use clap::Parser;
 use quick_xml::Writer;
 use quick_xml::events::{BytesText, Event};
+use ref_tire::fmi::resources::PARAMS_FILE;
 use ref_tire::model_description::{self, MODEL_IDENTIFIER, MODEL_NAME};
+use ref_tire::params_file::ParameterFile;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -26,13 +32,20 @@ struct Cli {
     /// Pack the existing release library instead of running `cargo build --release` first.
     #[arg(long)]
     no_build: bool,
+    /// Take the parameter start values from this parameter file (JSON, see docs/parameter-files.md).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Where to write the FMU [default: target/fmu/ref_tire.fmu, or target/fmu/<params stem>/ref_tire.fmu].
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 type Result<T> = std::result::Result<T, String>;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = if cli.write_generated { write_generated() } else { build_fmu(!cli.no_build) };
+    let result =
+        if cli.write_generated { write_generated() } else { build_fmu(!cli.no_build, cli.params.as_deref(), cli.out) };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
@@ -118,8 +131,34 @@ fn build_library(root: &Path) -> Result<()> {
     Ok(())
 }
 
-fn build_fmu(build: bool) -> Result<()> {
+/// What the FMU is built from: the default table, or a parameter file.
+struct Flavour {
+    xml: String,
+    guid: String,
+    /// The parameter file (canonical JSON) and the tire's name.
+    tire: Option<(String, String)>,
+    /// Sub-folder of target/fmu for the output.
+    folder: Option<String>,
+}
+
+fn flavour(params: Option<&Path>) -> Result<Flavour> {
+    let Some(path) = params else {
+        let (xml, guid) = (model_description::model_description_xml(), model_description::guid().to_owned());
+        return Ok(Flavour { xml, guid, tire: None, folder: None });
+    };
+    let file = ParameterFile::read(path)?;
+    let (xml, guid) = model_description::for_tire(&file.name, &file.parameters).map_err(|e| e.to_string())?;
+    let json = file.to_json().map_err(|e| format!("{}: {e}", path.display()))?;
+    let stem = path.file_stem().map_or_else(|| "params".into(), |s| s.to_string_lossy().into_owned());
+    let folder: String =
+        stem.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect();
+    eprintln!("fmu-build: parameters of the tire \"{}\" from {}", file.name, path.display());
+    Ok(Flavour { xml, guid, tire: Some((json, file.name)), folder: Some(folder) })
+}
+
+fn build_fmu(build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result<()> {
     let root = workspace_root();
+    let flavour = flavour(params)?;
     let (platform, binary_name, cargo_name) = platform()?;
     if build {
         build_library(&root)?;
@@ -130,31 +169,41 @@ fn build_fmu(build: bool) -> Result<()> {
         format!("reading {} ({e}); build it with `cargo build --release -p ref-tire --lib`", library.display())
     })?;
 
-    let xml = model_description::model_description_xml();
     let committed = root.join("modelDescription").join("modelDescription.xml");
-    if fs::read_to_string(&committed).ok().as_deref() != Some(xml.as_str()) {
+    if fs::read_to_string(&committed).ok().as_deref() != Some(model_description::model_description_xml().as_str()) {
         eprintln!(
             "fmu-build: warning: {} is stale; run `cargo run -p fmu-build -- --write-generated`",
             committed.display()
         );
     }
 
-    let files: Vec<(String, Vec<u8>, u32)> = vec![
-        ("modelDescription.xml".to_owned(), xml.into_bytes(), 0o644),
+    let tire_name = flavour.tire.as_ref().map(|(_, name)| name.as_str());
+    let documentation = documentation_html(&flavour.guid, tire_name)?;
+    let mut files: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".to_owned(), flavour.xml.into_bytes(), 0o644),
         (format!("binaries/{platform}/{binary_name}"), binary, 0o755),
-        ("documentation/index.html".to_owned(), documentation_html()?.into_bytes(), 0o644),
+        ("documentation/index.html".to_owned(), documentation.into_bytes(), 0o644),
     ];
+    if let Some((json, _)) = flavour.tire {
+        files.push((format!("resources/{PARAMS_FILE}"), json.into_bytes(), 0o644));
+    }
     let fmu = pack(&files)?;
 
-    let out_dir = target.join("fmu");
+    let path = match (out, &flavour.folder) {
+        (Some(path), _) => path,
+        (None, None) => target.join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu")),
+        (None, Some(folder)) => target.join("fmu").join(folder).join(format!("{MODEL_IDENTIFIER}.fmu")),
+    };
+    let out_dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     fs::create_dir_all(&out_dir).map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
-    let path = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
     // Write beside, then rename, so a reader never sees half an FMU.
-    let partial = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu.partial"));
+    let mut partial = path.clone().into_os_string();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
     fs::write(&partial, fmu).map_err(|e| format!("writing {}: {e}", partial.display()))?;
     fs::rename(&partial, &path).map_err(|e| format!("renaming to {}: {e}", path.display()))?;
     let path = fs::canonicalize(&path).unwrap_or(path);
-    eprintln!("fmu-build: GUID {}", model_description::guid());
+    eprintln!("fmu-build: GUID {}", flavour.guid);
     println!("{}", path.display());
     Ok(())
 }
@@ -175,12 +224,18 @@ fn pack(files: &[(String, Vec<u8>, u32)]) -> Result<Vec<u8>> {
 }
 
 /// `documentation/index.html`: what the FMU is and where its documentation lives.
-fn documentation_html() -> Result<String> {
+fn documentation_html(guid: &str, tire: Option<&str>) -> Result<String> {
     let err = |e: std::io::Error| format!("writing documentation/index.html: {e}");
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::DocType(BytesText::from_escaped("html"))).map_err(err)?;
     let title = format!("{MODEL_NAME} FMU");
-    let guid = format!("GUID {}, version {}.", model_description::guid(), env!("CARGO_PKG_VERSION"));
+    let guid = format!("GUID {guid}, version {}.", env!("CARGO_PKG_VERSION"));
+    let tire = tire.map(|name| {
+        format!(
+            "Parameter start values: the tire \"{name}\", from resources/{PARAMS_FILE} (a parameter file, see \
+             docs/parameter-files.md of the source repository)."
+        )
+    });
     w.create_element("html")
         .with_attribute(("lang", "en"))
         .write_inner_content(|w| {
@@ -200,8 +255,12 @@ fn documentation_html() -> Result<String> {
                      every variable with its unit and description.",
                     "The README.md of the ref-tire source repository documents the model, its variable \
                      table and how to build this FMU (cargo run --release -p fmu-build).",
+                    tire.as_deref().unwrap_or_default(),
                     guid.as_str(),
                 ] {
+                    if p.is_empty() {
+                        continue;
+                    }
                     w.create_element("p").write_text_content(BytesText::new(p))?;
                 }
                 Ok(())

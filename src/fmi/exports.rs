@@ -10,8 +10,7 @@ use super::instance::{
     ANY, Allowed, BEFORE_INIT, CallResult, FmiState, GETTABLE, IN_INIT, Instance, Model, SETTABLE, STATUS, STEPPING,
 };
 use super::logger::Logger;
-use super::snapshot;
-use crate::model_description::guid;
+use super::{resources, snapshot};
 use fmi_sys::fmi2::*;
 use std::collections::HashSet;
 use std::ffi::{CStr, c_char};
@@ -200,24 +199,23 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmuType != fmi2Type_fmi2CoSimulation {
             return refuse(format!("fmuType = {fmuType}: {MODEL_EXCHANGE} (fmi2CoSimulation = 1)"));
         }
-        // SAFETY: fmuGUID is NULL or a NUL-terminated string.
-        match unsafe { text(fmuGUID) } {
-            Some(g) if g == guid() => {}
-            other => {
-                return refuse(format!(
-                    "fmuGUID = {} does not match this FMU's GUID {}: the modelDescription.xml belongs to another build",
-                    other.unwrap_or("NULL"),
-                    guid()
-                ));
-            }
-        }
         // SAFETY: NULL or a NUL-terminated string.
         let resources = unsafe { text(fmuResourceLocation) };
-        logger.log(
-            OK,
-            &format!("instantiated (resourceLocation = {}; no resources are needed)", resources.unwrap_or("none")),
-        );
-        let component = Component { tag: COMPONENT_TAG, instance: Instance::new(logger), snapshots: HashSet::new() };
+        // SAFETY: fmuGUID is NULL or a NUL-terminated string.
+        let defaults = match resources::defaults_for(unsafe { text(fmuGUID) }, resources) {
+            Ok(defaults) => defaults,
+            Err(message) => return refuse(message),
+        };
+        match &defaults.source {
+            None => logger.log(
+                OK,
+                &format!("instantiated (resourceLocation = {}; no resources are needed)", resources.unwrap_or("none")),
+            ),
+            Some((path, tire)) => logger
+                .log(OK, &format!("instantiated with the parameters of the tire \"{tire}\" from {}", path.display())),
+        }
+        let component =
+            Component { tag: COMPONENT_TAG, instance: Instance::new(logger, defaults), snapshots: HashSet::new() };
         Box::into_raw(Box::new(component)) as fmi2Component
     });
     result.unwrap_or(std::ptr::null_mut())
@@ -352,17 +350,19 @@ pub unsafe extern "C" fn fmi2GetString(
 }
 const _: fmi2GetStringTYPE = Some(fmi2GetString);
 
-/// Sets values one by one; stops at the first refused one, leaving it and the rest unset.
+/// Sets values one by one; if one is refused, none of them is kept.
 fn set_each<T: Copy>(
     component: &mut Component,
     vrs: &[fmi2ValueReference],
     values: &[T],
     mut set: impl FnMut(&mut Instance, u32, T) -> Result<(), String>,
 ) -> CallResult {
-    for (&r, &v) in vrs.iter().zip(values) {
-        set(&mut component.instance, r, v)?;
-    }
-    Ok(OK)
+    component.instance.all_or_nothing(|instance| {
+        for (&r, &v) in vrs.iter().zip(values) {
+            set(instance, r, v)?;
+        }
+        Ok(OK)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -518,7 +518,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             return Err("size is NULL".into());
         }
         // SAFETY: checked just above.
-        let bytes = snapshot::serialize(&unsafe { snapshot_of(FMUstate) }.model, guid())?;
+        let bytes = snapshot::serialize(&unsafe { snapshot_of(FMUstate) }.model, &component.instance.defaults.guid)?;
         // SAFETY: non-NULL pointer to the importer's size_t.
         unsafe { *size = bytes.len() };
         Ok(OK)
@@ -536,7 +536,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     guard(c, "fmi2SerializeFMUstate", ANY, |component| {
         check_snapshot(component, FMUstate)?;
         // SAFETY: checked just above.
-        let bytes = snapshot::serialize(&unsafe { snapshot_of(FMUstate) }.model, guid())?;
+        let bytes = snapshot::serialize(&unsafe { snapshot_of(FMUstate) }.model, &component.instance.defaults.guid)?;
         if size != bytes.len() {
             return Err(format!("size = {size}, but the serialized state has {} bytes", bytes.len()));
         }
@@ -561,7 +561,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         }
         // SAFETY: the importer provides `size` readable bytes (NULL refused).
         let bytes = unsafe { input_slice(serializedState as *const u8, size, "serializedState") }?;
-        let model = snapshot::deserialize(bytes, guid())?;
+        let model = snapshot::deserialize(bytes, &component.instance.defaults.guid)?;
         // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
         let slot = unsafe { &mut *FMUstate };
         if !slot.is_null() && check_snapshot(component, *slot).is_ok() {
@@ -681,10 +681,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         let (vrs, orders, values) = unsafe {
             (input_slice(vr, nvr, "vr")?, input_slice(order, nvr, "order")?, input_slice(value, nvr, "value")?)
         };
-        for ((&r, &o), &v) in vrs.iter().zip(orders).zip(values) {
-            component.instance.set_real_derivative(r, o, v)?;
-        }
-        Ok(OK)
+        component.instance.all_or_nothing(|instance| {
+            for ((&r, &o), &v) in vrs.iter().zip(orders).zip(values) {
+                instance.set_real_derivative(r, o, v)?;
+            }
+            Ok(OK)
+        })
     })
 }
 const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);

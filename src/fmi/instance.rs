@@ -2,6 +2,7 @@
 //! the variable table. Safe Rust; the C boundary is in `exports`.
 
 use super::logger::Logger;
+use super::resources::Defaults;
 use crate::physics::{
     Damping, DynamicState, Inputs, Parameter, ParameterError, PropagatorKind, RefTire, TireError, TireParameters, modal,
 };
@@ -73,9 +74,15 @@ pub struct Model {
 
 impl Model {
     pub fn new() -> Self {
+        Self::with_parameters(TireParameters::default())
+    }
+
+    /// A model just after fmi2Instantiate, with `params` as its parameters (those of the FMU's
+    /// parameter file, see [`super::resources`]).
+    pub fn with_parameters(params: TireParameters) -> Self {
         Self {
             state: Instantiated,
-            params: TireParameters::default(),
+            params,
             propagator: PropagatorKind::Perturbation,
             init_equilibrium: false,
             inputs: Inputs::paper_case(),
@@ -96,6 +103,8 @@ impl Default for Model {
 pub struct Instance {
     pub logger: Logger,
     pub model: Model,
+    /// What fmi2Instantiate gave this instance: its parameters (fmi2Reset returns to them) and GUID.
+    pub defaults: Defaults,
 }
 
 fn variable(vr: u32) -> Result<&'static Variable, String> {
@@ -131,8 +140,8 @@ fn parameter_message(e: &ParameterError) -> String {
     )
 }
 
-const OVERFLOW: &str = "the response is too large to represent (above the critical speed with damping it grows \
-     without bound); restore an earlier FMU state or reset";
+const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input, or, above the critical \
+     speed with damping, a response that grows without bound); restore an earlier FMU state or reset";
 
 /// The first scalar output of the tire that is not finite, if any.
 fn non_finite_output(tire: &RefTire) -> Option<(&'static str, f64)> {
@@ -184,8 +193,8 @@ fn propagator_code(kind: PropagatorKind) -> i32 {
 }
 
 impl Instance {
-    pub fn new(logger: Logger) -> Self {
-        Self { logger, model: Model::new() }
+    pub fn new(logger: Logger, defaults: Defaults) -> Self {
+        Self { logger, model: Model::with_parameters(defaults.parameters), defaults }
     }
 
     pub fn state(&self) -> FmiState {
@@ -240,7 +249,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) -> CallResult {
-        self.model = Model::new();
+        self.model = Model::with_parameters(self.defaults.parameters);
         self.logger.log(fmi2Status_fmi2OK, "reset to the state after fmi2Instantiate");
         Ok(fmi2Status_fmi2OK)
     }
@@ -316,16 +325,31 @@ impl Instance {
         Ok(self.warn_if_supercritical())
     }
 
-    fn require_settable(&self, var: &Variable) -> Result<(), String> {
+    fn require_settable(&self, var: &Variable, value: &dyn std::fmt::Display) -> Result<(), String> {
         match var.causality {
-            Causality::Parameter if !matches!(self.model.state, Instantiated | InitializationMode) => {
-                Err(format!("{} is a fixed parameter and cannot be set after initialization", var.name))
-            }
-            Causality::Output | Causality::CalculatedParameter => {
-                Err(format!("{} is an {} and cannot be set", var.name, var.causality.as_str()))
-            }
+            Causality::Parameter if !matches!(self.model.state, Instantiated | InitializationMode) => Err(format!(
+                "{} is a fixed parameter and cannot be set after initialization (the value {value} was not set)",
+                var.name
+            )),
+            Causality::Output | Causality::CalculatedParameter => Err(format!(
+                "{} is an {} and cannot be set (the value {value} was not set)",
+                var.name,
+                var.causality.as_str()
+            )),
             _ => Ok(()),
         }
+    }
+
+    /// Runs a multi-value fmi2SetXxx: if any value is refused, none of the call is kept.
+    pub fn all_or_nothing(&mut self, body: impl FnOnce(&mut Self) -> CallResult) -> CallResult {
+        let m = &self.model;
+        let saved = (m.params, m.propagator, m.init_equilibrium, m.inputs, m.input_rates);
+        let result = body(self);
+        if result.is_err() {
+            let m = &mut self.model;
+            (m.params, m.propagator, m.init_equilibrium, m.inputs, m.input_rates) = saved;
+        }
+        result
     }
 
     fn wrong_type(var: &Variable, wanted: &str) -> String {
@@ -337,7 +361,7 @@ impl Instance {
         if !matches!(var.kind, Kind::Real { .. }) {
             return Err(Self::wrong_type(var, "Real"));
         }
-        self.require_settable(var)?;
+        self.require_settable(var, &value)?;
         if !value.is_finite() {
             return Err(format!("{} = {value} is not finite; the value was not set", var.name));
         }
@@ -397,7 +421,7 @@ impl Instance {
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         let var = variable(vr)?;
         let Kind::Integer { min, max, .. } = var.kind else { return Err(Self::wrong_type(var, "Integer")) };
-        self.require_settable(var)?;
+        self.require_settable(var, &value)?;
         if !(min..=max).contains(&value) {
             return Err(format!("{} = {value} is out of range: it must be from {min} to {max}", var.name));
         }
@@ -417,7 +441,7 @@ impl Instance {
         if !matches!(var.kind, Kind::Boolean { .. }) {
             return Err(Self::wrong_type(var, "Boolean"));
         }
-        self.require_settable(var)?;
+        self.require_settable(var, &value)?;
         match var.binding {
             Binding::InitEquilibrium => self.model.init_equilibrium = value,
             _ => return Err(Self::wrong_type(var, "Boolean")),

@@ -3,6 +3,7 @@
 pub mod exports;
 mod instance;
 mod logger;
+pub mod resources;
 mod snapshot;
 
 pub use instance::FmiState;

@@ -49,10 +49,10 @@ impl Inputs {
         ]
     }
 
-    /// self + rate * dt, componentwise.
+    /// self + rate * dt, componentwise, except omega: the ring speed is held over a step.
     pub fn advanced(&self, rate: &Inputs, dt: f64) -> Inputs {
         Inputs {
-            omega: self.omega + rate.omega * dt,
+            omega: self.omega,
             contact_fz: self.contact_fz + rate.contact_fz * dt,
             contact_fx: self.contact_fx + rate.contact_fx * dt,
             hub_ax: self.hub_ax + rate.hub_ax * dt,

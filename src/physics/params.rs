@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// The largest number of flexible modes N a model may carry. The mode series converges like 1/N
-/// (see `docs/model.md`), so 1000 modes bring the steady contact deflection within about 0.1 %.
+/// The largest number of flexible modes N a model may carry. The steady contact deflection
+/// converges with N (0.056 % short at N = 100, 0.0073 % at 200; see `docs/model.md`).
 pub const MAX_MODES: usize = 1000;
 
 /// Sidewall damping (Eq. 27, 30).

@@ -41,6 +41,8 @@ pub struct DynamicState {
     pub time: f64,
     /// Ring rotation angle in the paper's frame, in [0, 2 pi).
     pub ring_angle: f64,
+    /// Ring speed of the last step in the paper's frame [rad/s].
+    pub ring_speed: f64,
     pub inputs: Inputs,
     pub input_rates: Inputs,
     /// Modes n = 0..=N.
@@ -118,6 +120,8 @@ pub struct RefTire {
     phase_next: Split,
     time: f64,
     ring_angle: f64,
+    /// Omega (paper frame) of the last step: the ring speed the state moves with.
+    ring_speed: f64,
     inputs: Inputs,
     input_rates: Inputs,
     hub_stiffness: f64,
@@ -160,6 +164,7 @@ impl RefTire {
             phase_next: Split::zeros(count),
             time: 0.0,
             ring_angle: 0.0,
+            ring_speed: 0.0,
             inputs: Inputs::default(),
             input_rates: Inputs::default(),
             hub_stiffness: params.radial_stiffness + params.tangential_stiffness,
@@ -304,6 +309,7 @@ impl RefTire {
         std::mem::swap(&mut self.z_dot, &mut self.z_dot_next);
         std::mem::swap(&mut self.phase, &mut self.phase_next);
         self.ring_angle = ring_angle;
+        self.ring_speed = start.omega;
         self.time += h;
         self.inputs = end_inputs;
         Ok(())
@@ -344,6 +350,7 @@ impl RefTire {
             self.z.set(n, s[0]);
             self.z_dot.set(n, s[1]);
         }
+        self.ring_speed = loads.omega;
         Ok(())
     }
 
@@ -359,10 +366,11 @@ impl RefTire {
         frame::axle_to_iso(force, torque)
     }
 
-    /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v').
+    /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v'), from the
+    /// state alone: the rate uses the ring speed of the last step, not a newly set omega.
     pub fn contact_deformation(&self) -> ContactDeformation {
-        let omega = frame::paper_omega(self.inputs.omega);
-        let (w, v, dw) = contact_sums(&self.z, &self.z_dot, &self.phase, &self.rate_z, &self.rate_z_dot, omega);
+        let (w, v, dw) =
+            contact_sums(&self.z, &self.z_dot, &self.phase, &self.rate_z, &self.rate_z_dot, self.ring_speed);
         ContactDeformation { w, v, dw }
     }
 
@@ -399,6 +407,7 @@ impl RefTire {
         DynamicState {
             time: self.time,
             ring_angle: self.ring_angle,
+            ring_speed: self.ring_speed,
             inputs: self.inputs,
             input_rates: self.input_rates,
             modes: self.mode_states().collect(),
@@ -411,7 +420,7 @@ impl RefTire {
         if state.modes.len() != self.z.re.len() {
             return Err(TireError::InvalidState("the number of modes differs from this model's"));
         }
-        let all_finite = [state.time, state.ring_angle].iter().all(|x| x.is_finite())
+        let all_finite = [state.time, state.ring_angle, state.ring_speed].iter().all(|x| x.is_finite())
             && state.modes.iter().all(|m| [m.a, m.b, m.a_dot, m.b_dot].iter().all(|x| x.is_finite()));
         if !all_finite || !(0.0..TAU).contains(&state.ring_angle) {
             return Err(TireError::InvalidState("a value is not finite or out of range"));
@@ -420,6 +429,7 @@ impl RefTire {
         check_finite(&state.input_rates)?;
         self.time = state.time;
         self.ring_angle = state.ring_angle;
+        self.ring_speed = state.ring_speed;
         self.inputs = state.inputs;
         self.input_rates = state.input_rates;
         for (n, m) in state.modes.iter().enumerate() {

@@ -208,6 +208,17 @@ impl Fmu {
     }
 }
 
+impl Fmu {
+    /// fmi2FreeInstance now, instead of on drop.
+    pub fn free(self) {
+        let this = std::mem::ManuallyDrop::new(self);
+        // SAFETY: the component is live and freed once: `this` is never dropped.
+        unsafe { fmi2FreeInstance(this.c) };
+        // SAFETY: read once out of the ManuallyDrop, which is not used again.
+        drop(unsafe { std::ptr::read(&this.callbacks) });
+    }
+}
+
 impl Drop for Fmu {
     fn drop(&mut self) {
         let _ = &self.callbacks;
@@ -218,3 +229,107 @@ impl Drop for Fmu {
 
 /// The scalar outputs, in a fixed order.
 pub const SCALAR_OUTPUTS: [&str; 6] = ["axle.Fx", "axle.Fz", "axle.My", "contact.w", "contact.v", "contact.dw"];
+
+/// The FMI 2.0 co-simulation states this FMU can be in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+impl State {
+    pub const ALL: [State; 5] =
+        [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error];
+
+    /// The name the FMU uses in its call-sequence messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "instantiated",
+            State::InitializationMode => "initialization mode",
+            State::StepComplete => "slave initialized (step complete)",
+            State::Terminated => "terminated",
+            State::Error => "error",
+        }
+    }
+}
+
+/// Every output: the six scalars and the 72-point profile, in value-reference order.
+pub fn output_vrs() -> Vec<u32> {
+    variables()
+        .iter()
+        .filter(|v| v.causality == ref_tire::variables::Causality::Output)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+/// Layout of a serialized FMU state: magic (8), version (4), payload length (8), CRC-32 (4).
+pub const SNAPSHOT_HEADER: usize = 24;
+
+/// Re-envelopes a serialized state after editing its JSON payload: valid length and checksum, so
+/// that only the content checks of fmi2DeSerializeFMUstate can refuse it.
+pub fn forge(bytes: &[u8], edit: impl FnOnce(&mut serde_json::Value)) -> Vec<u8> {
+    let mut payload: serde_json::Value = serde_json::from_slice(&bytes[SNAPSHOT_HEADER..]).expect("a JSON payload");
+    edit(&mut payload);
+    let json = serde_json::to_vec(&payload).unwrap();
+    let mut out = bytes[..12].to_vec();
+    out.extend_from_slice(&(json.len() as u64).to_le_bytes());
+    out.extend_from_slice(&crc32fast::hash(&json).to_le_bytes());
+    out.extend_from_slice(&json);
+    out
+}
+
+impl Fmu {
+    /// A new instance driven into `state` with the default parameters and inputs. The error state
+    /// cannot be reached through bad input (every refused call leaves the state as it was; only
+    /// a caught panic leads there), so it is entered by restoring a forged FMU state whose
+    /// payload says "Error".
+    pub fn in_state(state: State) -> Fmu {
+        let fmu = Fmu::new();
+        match state {
+            State::Instantiated => {}
+            State::InitializationMode => assert_eq!(fmu.enter_init(), OK),
+            State::StepComplete => {
+                fmu.initialize();
+                fmu.run(0.0, 1e-4, 3);
+            }
+            State::Terminated => {
+                fmu.initialize();
+                fmu.run(0.0, 1e-4, 3);
+                assert_eq!(fmu.terminate(), OK);
+            }
+            State::Error => {
+                let snapshot = fmu.get_state();
+                let bytes = forge(&fmu.serialize(snapshot), |p| p["state"] = "Error".into());
+                let forged = fmu.deserialize(&bytes).expect("a forged error state is well formed");
+                assert_eq!(fmu.set_state(forged), OK);
+            }
+        }
+        take_messages();
+        fmu
+    }
+
+    pub fn set_state(&self, state: fmi2FMUstate) -> fmi2Status {
+        // SAFETY: live component; the FMU checks that it made the state.
+        unsafe { fmi2SetFMUstate(self.c, state) }
+    }
+
+    /// The FMU time (fmi2LastSuccessfulTime), where fmi2GetRealStatus is allowed.
+    pub fn time(&self) -> Option<f64> {
+        let mut t = f64::NAN;
+        // SAFETY: live component and a slot for the value.
+        let status = unsafe { fmi2GetRealStatus(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) };
+        (status == OK).then_some(t)
+    }
+
+    /// All outputs (see [`output_vrs`]), or the status of a refused fmi2GetReal.
+    pub fn outputs(&self) -> Result<Vec<f64>, fmi2Status> {
+        let vrs = output_vrs();
+        let mut values = vec![f64::NAN; vrs.len()];
+        // SAFETY: live component, arrays of equal length.
+        let status = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+        if status == OK { Ok(values) } else { Err(status) }
+    }
+}

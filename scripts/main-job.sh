@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The main job, on a fresh machine: set-up (Debian's libclang-dev, the pinned Python venv), the
+# FMU, the physics core's reference example, and the paper's cases run through the FMU with fmpy.
+# Writes results/ (one CSV and one PNG per figure, table2.csv, mode_convergence.*, summary.json).
+# Extra arguments go to scripts/paper_cases.py, e.g. `--docs docs/figures` (the figures of
+# docs/validation.md) or `--smoke` (0.02 s instead of 0.2 s).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS=0
+
+echo "== main job: set-up"
+bash scripts/setup.sh
+
+echo "== main job: building the FMU (cargo run --release -p fmu-build)"
+fmu=$(cargo run --release -q -p fmu-build | tail -n 1)
+if [ ! -f "$fmu" ]; then
+  echo "main job: fmu-build did not print the path of an FMU (got '$fmu')" >&2
+  exit 1
+fi
+echo "FMU: $fmu"
+
+echo "== main job: building the physics core's reference example"
+cargo build --release -q --example reference
+
+echo "== main job: the paper's cases through fmpy"
+.venv/bin/python scripts/paper_cases.py --out results/ --fmu "$fmu" --reference target/release/examples/reference "$@"
+
+echo "== main job: done in ${SECONDS} s; results in results/"
