@@ -451,11 +451,15 @@ impl Instance {
 
     /// Reads Real values; outputs before initialization come from a tire built for the purpose.
     pub fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        let vars = vrs.iter().map(|&vr| variable(vr)).collect::<Result<Vec<_>, _>>()?;
-        if let Some(var) = vars.iter().find(|v| !matches!(v.kind, Kind::Real { .. })) {
-            return Err(Self::wrong_type(var, "Real"));
+        // Validate first (no allocation: this is on every step's path).
+        let mut needs_tire = false;
+        for &vr in vrs {
+            let var = variable(vr)?;
+            if !matches!(var.kind, Kind::Real { .. }) {
+                return Err(Self::wrong_type(var, "Real"));
+            }
+            needs_tire |= var.causality == Causality::Output;
         }
-        let needs_tire = vars.iter().any(|v| v.causality == Causality::Output);
         let built;
         let tire = match (&self.model.tire, needs_tire) {
             (Some(t), _) => Some(t),
@@ -465,10 +469,14 @@ impl Instance {
             }
             (None, false) => None,
         };
-        let axle = tire.map(|t| t.axle_load());
-        let contact = tire.map(|t| t.contact_deformation());
+        // Each output group is computed once, and only if asked for.
+        let (mut axle_cache, mut contact_cache) = (None, None);
+        let mut axle = || *axle_cache.get_or_insert_with(|| tire.map(|t| t.axle_load()).unwrap_or_default());
+        let mut contact =
+            || *contact_cache.get_or_insert_with(|| tire.map(|t| t.contact_deformation()).unwrap_or_default());
         let (p, i) = (&self.model.params, &self.model.inputs);
-        for (var, value) in vars.iter().zip(values.iter_mut()) {
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let var = &table()[vr as usize];
             *value = match var.binding {
                 Binding::Radius => p.radius,
                 Binding::Width => p.width,
@@ -489,12 +497,12 @@ impl Instance {
                 Binding::ContactFx => i.contact_fx,
                 Binding::HubAx => i.hub_ax,
                 Binding::HubAz => i.hub_az,
-                Binding::AxleFx => axle.map_or(0.0, |a| a.fx),
-                Binding::AxleFz => axle.map_or(0.0, |a| a.fz),
-                Binding::AxleMy => axle.map_or(0.0, |a| a.my),
-                Binding::ContactW => contact.map_or(0.0, |c| c.w),
-                Binding::ContactV => contact.map_or(0.0, |c| c.v),
-                Binding::ContactDw => contact.map_or(0.0, |c| c.dw),
+                Binding::AxleFx => axle().fx,
+                Binding::AxleFz => axle().fz,
+                Binding::AxleMy => axle().my,
+                Binding::ContactW => contact().w,
+                Binding::ContactV => contact().v,
+                Binding::ContactDw => contact().dw,
                 Binding::RingW(k) => tire.map_or(0.0, |t| {
                     t.radial_displacement_at(p.contact_angle + TAU * k as f64 / PROFILE_POINTS as f64)
                 }),

@@ -122,6 +122,9 @@ pub struct RefTire {
     ring_angle: f64,
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
     ring_speed: f64,
+    critical_speed: Option<f64>,
+    /// e^{i phi0}.
+    contact_rotor: C,
     inputs: Inputs,
     input_rates: Inputs,
     hub_stiffness: f64,
@@ -165,6 +168,8 @@ impl RefTire {
             time: 0.0,
             ring_angle: 0.0,
             ring_speed: 0.0,
+            critical_speed: critical_speed(&params),
+            contact_rotor: C::from_polar(1.0, params.contact_angle),
             inputs: Inputs::default(),
             input_rates: Inputs::default(),
             hub_stiffness: params.radial_stiffness + params.tangential_stiffness,
@@ -221,7 +226,7 @@ impl RefTire {
 
     /// The critical speed of Eq. 39 [rad/s], if any mode has one.
     pub fn critical_speed(&self) -> Option<f64> {
-        critical_speed(&self.params)
+        self.critical_speed
     }
 
     /// True when |omega| exceeds the critical speed.
@@ -358,7 +363,8 @@ impl RefTire {
     /// n = 0 its moment: the sidewall springs and dampers integrated over the circumference.
     pub fn axle_load(&self) -> AxleLoad {
         let r = self.params.radius;
-        let ring_to_fixed = C::from_polar(1.0, self.ring_angle);
+        // e^{i Theta} = e^{i phi0} conj(e^{i theta0}), from the phases of this time step.
+        let ring_to_fixed = self.contact_rotor * self.phase.get(1).conj();
         let (z1, z1_dot) = (self.z.get(1), self.z_dot.get(1));
         let force = I * PI * r * (z1 * self.hub_stiffness + z1_dot * self.hub_damping) * ring_to_fixed;
         let torque =
