@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what is missing: Debian's libclang-dev (bindgen in fmi-sys needs it) and the pinned
+# Installs what is missing: Debian's libclang-dev (bindgen in fmi-sys needs it), valgrind, and the pinned
 # Python venv (.venv, from requirements.txt). Safe to run again: it does nothing when all is there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,6 +10,12 @@ if ! ls /usr/lib/llvm-*/lib/libclang.so >/dev/null 2>&1 && ! ls /usr/lib/x86_64-
   echo "setup: installing libclang-dev"
   as_root apt-get update -qq
   DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq libclang-dev >/dev/null
+fi
+
+if ! command -v valgrind >/dev/null 2>&1; then
+  echo "setup: installing valgrind (scripts/valgrind-fmpy.sh)"
+  as_root apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq valgrind >/dev/null
 fi
 
 venv=.venv

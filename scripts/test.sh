@@ -14,3 +14,8 @@ cargo test --workspace
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python
 fi
+# Reliability (docs/reliability.md): the FMI call fuzzer under AddressSanitizer for 60 s (its own
+# build in target/asan, about 6 minutes from scratch), and the paper's case through fmpy under
+# valgrind memcheck (about 15 s).
+bash scripts/asan-fuzz.sh
+bash scripts/valgrind-fmpy.sh

@@ -159,21 +159,8 @@ fn non_finite_output(tire: &RefTire) -> Option<(&'static str, f64)> {
     .find(|(_, v)| !v.is_finite())
 }
 
-/// Rebuilds the tire's modal models for its current inputs and keeps its state. The core keeps the
-/// models of the ring speed of the last step (or of 0 for a new tire), and the rate output of the
-/// perturbation propagator depends on them: after a refused step or a restored state they must
-/// follow the inputs again. `set_at_equilibrium` is the core's one public call that rebuilds them
-/// without stepping (it rebuilds first, even where it then finds no equilibrium); the state it
-/// sets is then replaced by the saved one.
-pub(super) fn resync_models(tire: &mut RefTire) {
-    let state = tire.dynamic_state();
-    let _ = tire.set_at_equilibrium();
-    // The state came from this tire, so it fits it.
-    let _ = tire.set_dynamic_state(&state);
-}
-
-/// Puts a tire back as it was before a refused step: time, inputs, the modal state where the step
-/// changed it (`saved`), and the models.
+/// Puts a tire back as it was before a refused step: time, inputs, and the modal state where the
+/// step changed it (`saved`). The core keeps its models consistent with the state itself.
 fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs), saved: Option<&DynamicState>) {
     tire.set_time(time);
     // All three were accepted by this tire before, so they are accepted again.
@@ -182,7 +169,18 @@ fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs), s
     if let Some(state) = saved {
         let _ = tire.set_dynamic_state(state);
     }
-    resync_models(tire);
+}
+
+/// The field of `inputs` (or of their rates) that an input variable is bound to.
+fn input_field(inputs: &mut Inputs, binding: Binding) -> Option<&mut f64> {
+    match binding {
+        Binding::Omega => Some(&mut inputs.omega),
+        Binding::ContactFz => Some(&mut inputs.contact_fz),
+        Binding::ContactFx => Some(&mut inputs.contact_fx),
+        Binding::HubAx => Some(&mut inputs.hub_ax),
+        Binding::HubAz => Some(&mut inputs.hub_az),
+        _ => None,
+    }
 }
 
 fn propagator_code(kind: PropagatorKind) -> i32 {
@@ -219,12 +217,10 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
         if !start_time.is_finite() {
-            return Err(format!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
+            return Err(format!("startTime = {start_time} is not finite"));
         }
         if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
-            return Err(format!(
-                "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start_time}"
-            ));
+            return Err(format!("stopTime = {stop} must be finite and >= startTime = {start_time}"));
         }
         self.model.start_time = start_time;
         Ok(fmi2Status_fmi2OK)
@@ -282,21 +278,21 @@ impl Instance {
 
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> CallResult {
         if !(step.is_finite() && step > 0.0) {
-            return Err(format!("fmi2DoStep: communicationStepSize = {step} must be finite and > 0"));
+            return Err(format!("communicationStepSize = {step} must be finite and > 0"));
         }
         if !(communication_point + step).is_finite() {
             return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint + communicationStepSize = {communication_point} + {step} is not finite"
+                "currentCommunicationPoint + communicationStepSize = {communication_point} + {step} is not finite"
             ));
         }
         let Some(tire) = self.model.tire.as_mut() else {
-            return Err("fmi2DoStep: the model is not initialized".into());
+            return Err("the model is not initialized".into());
         };
         let time = tire.time();
         let tolerance = 1e-9 * time.abs().max(communication_point.abs()) + 1e-6 * step;
         if !communication_point.is_finite() || (communication_point - time).abs() > tolerance {
             return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint = {communication_point} does not match the FMU time {time} (a gap or overlap in time)"
+                "currentCommunicationPoint = {communication_point} does not match the FMU time {time} (a gap or overlap in time)"
             ));
         }
         // Above the critical speed with damping the response grows until the outputs overflow,
@@ -379,12 +375,10 @@ impl Instance {
             Binding::TangentialStiffness => params.tangential_stiffness = value,
             Binding::DampingRatio => params.damping = Damping::ModalRatio(value),
             Binding::ContactAngle => params.contact_angle = value,
-            Binding::Omega => inputs.omega = value,
-            Binding::ContactFz => inputs.contact_fz = value,
-            Binding::ContactFx => inputs.contact_fx = value,
-            Binding::HubAx => inputs.hub_ax = value,
-            Binding::HubAz => inputs.hub_az = value,
-            _ => return Err(format!("{} cannot be set", var.name)),
+            binding => match input_field(&mut inputs, binding) {
+                Some(field) => *field = value,
+                None => return Err(format!("{} cannot be set", var.name)),
+            },
         }
         if let Err(e) = params.validate() {
             return Err(parameter_message(&e));
@@ -405,15 +399,10 @@ impl Instance {
         if !value.is_finite() {
             return Err(format!("derivative of {} = {value} is not finite; it was not set", var.name));
         }
-        let rates = &mut self.model.input_rates;
-        match var.binding {
-            // Omega is held per step; its rate is ignored (Omega-dot terms are neglected).
-            Binding::Omega => rates.omega = value,
-            Binding::ContactFz => rates.contact_fz = value,
-            Binding::ContactFx => rates.contact_fx = value,
-            Binding::HubAx => rates.hub_ax = value,
-            Binding::HubAz => rates.hub_az = value,
-            _ => return Err(format!("{} is not a Real input", var.name)),
+        // A rate of omega is kept but not applied: Omega is held per step (Omega-dot neglected).
+        match input_field(&mut self.model.input_rates, var.binding) {
+            Some(field) => *field = value,
+            None => return Err(format!("{} is not a Real input", var.name)),
         }
         Ok(())
     }

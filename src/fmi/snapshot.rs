@@ -4,7 +4,7 @@
 //! length (u64), CRC-32 of the payload (u32), then the payload: JSON of [`Payload`], which carries
 //! the GUID of the FMU that wrote it.
 
-use super::instance::{FmiState, Model, resync_models};
+use super::instance::{FmiState, Model};
 use crate::physics::{DynamicState, Inputs, PropagatorKind, RefTire, TireParameters};
 use serde::{Deserialize, Serialize};
 
@@ -84,9 +84,8 @@ pub fn deserialize(bytes: &[u8], guid: &str) -> Result<Model, String> {
     let tire = match &p.tire {
         Some(dynamic) => {
             let mut tire = RefTire::new(p.params, p.propagator).map_err(|e| e.to_string())?;
+            // This also rebuilds the modal models for the state's ring speed.
             tire.set_dynamic_state(dynamic).map_err(|e| format!("serialized state: {e}"))?;
-            // A new tire has the models of omega = 0; the outputs need those of the state's inputs.
-            resync_models(&mut tire);
             Some(tire)
         }
         None => None,

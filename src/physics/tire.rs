@@ -133,6 +133,12 @@ pub struct RefTire {
     torsional_damping: f64,
 }
 
+/// theta mod 2 pi in [0, 2 pi): rem_euclid alone can round a tiny negative angle up to 2 pi.
+fn wrap_angle(theta: f64) -> f64 {
+    let wrapped = theta.rem_euclid(TAU);
+    if wrapped < TAU { wrapped } else { 0.0 }
+}
+
 fn check_finite(inputs: &Inputs) -> Result<(), TireError> {
     match inputs.named().into_iter().find(|(_, v)| !v.is_finite()) {
         Some((name, value)) => Err(TireError::NonFiniteInput { name, value }),
@@ -279,7 +285,7 @@ impl RefTire {
         let start = frame::to_paper(&self.inputs);
         let end = frame::to_paper(&end_inputs);
         self.prepare_step(h, start.omega);
-        let ring_angle = (self.ring_angle + start.omega * h).rem_euclid(TAU);
+        let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
         fill_phases(self.contact_angle() - ring_angle, &mut self.phase_next);
         let loads = ContactLoads {
             tangential: start.tangential,
@@ -308,6 +314,8 @@ impl RefTire {
             self.z_dot_next.set(1, z1_dot);
         }
         if !finite {
+            // The outputs use the models of the state's ring speed: put them back.
+            self.sync_models();
             return Err(TireError::Diverged { time: self.time });
         }
         std::mem::swap(&mut self.z, &mut self.z_next);
@@ -443,11 +451,46 @@ impl RefTire {
             self.z_dot.set(n, C::new(m.a_dot, m.b_dot));
         }
         fill_phases(self.contact_angle() - self.ring_angle, &mut self.phase);
+        self.sync_models();
         Ok(())
+    }
+
+    /// Rebuilds the modal models for the ring speed of the state, which the rate output uses.
+    fn sync_models(&mut self) {
+        if self.models_omega.to_bits() != self.ring_speed.to_bits() {
+            self.rebuild_models(self.ring_speed);
+        }
     }
 
     /// Sets the time (for FMI's start time) without touching the state.
     pub fn set_time(&mut self, time: f64) {
         self.time = time;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_restored_state_reads_like_the_original() {
+        // The perturbation rate output depends on the models of the ring speed; a fresh tire has
+        // those of omega = 0, so restoring must rebuild them.
+        let mut tire = RefTire::new(TireParameters::default(), PropagatorKind::Perturbation).unwrap();
+        tire.set_inputs(Inputs::paper_case()).unwrap();
+        for _ in 0..20 {
+            tire.step(1e-4).unwrap();
+        }
+        let mut fresh = RefTire::new(TireParameters::default(), PropagatorKind::Perturbation).unwrap();
+        fresh.set_dynamic_state(&tire.dynamic_state()).unwrap();
+        assert_eq!(fresh.contact_deformation(), tire.contact_deformation());
+        assert_eq!(fresh.axle_load(), tire.axle_load());
+    }
+
+    #[test]
+    fn ring_angle_stays_below_two_pi() {
+        assert_eq!(wrap_angle(-1e-18), 0.0);
+        assert!(wrap_angle(-1e-3) < TAU);
+        assert_eq!(wrap_angle(TAU), 0.0);
     }
 }

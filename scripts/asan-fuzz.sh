@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs the FMI call fuzzer (tests/fuzz_fmi_calls.rs: random call sequences through the C ABI, and
+# the seed corpus in tests/fuzz_corpus/) under AddressSanitizer and LeakSanitizer for a bounded
+# time, FUZZ_SECONDS (default 60), after the in-process FMI tests. Any invalid access or leak
+# fails the run.
+#
+# Stable Rust: RUSTC_BOOTSTRAP=1 lets it take -Zsanitizer=address; on x86_64 Linux neither nightly
+# nor -Zbuild-std is needed. --target keeps the flag off build scripts and proc macros. The build
+# (its own target directory) takes about 6 minutes from scratch on a 2-core machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export RUSTC_BOOTSTRAP=1
+export RUSTFLAGS="-Zsanitizer=address"
+export CARGO_TARGET_DIR=target/asan
+# Less optimization than the normal test profile builds faster; the run is bounded by time anyway.
+export CARGO_PROFILE_TEST_OPT_LEVEL=1
+export CARGO_PROFILE_TEST_DEBUG=line-tables-only
+export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1"
+target=x86_64-unknown-linux-gnu
+# The in-process FMI tests first (bad input in every state, threads): about 15 s.
+cargo test -q --target "$target" --test fmi_lifecycle --test reliability_bad_input --test reliability_concurrency
+FUZZ_SECONDS="${FUZZ_SECONDS:-60}" cargo test -q --target "$target" --test fuzz_fmi_calls -- --test-threads 2 --nocapture
