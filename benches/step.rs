@@ -320,11 +320,11 @@ fn dop853_trace(tolerance: f64) -> Vec<f64> {
 fn direct_integration(c: &mut Criterion) {
     let reference = exact_trace();
     // Coarsest settings that reach 1e-6 relative on contact.w (searched before timing).
-    let rk4_substeps = [10, 20, 40, 80, 160]
+    let rk4_substeps = [2, 5, 10, 20, 40, 80]
         .into_iter()
         .find(|&s| relative_error(&rk4_trace(s), &reference) < 1e-6)
         .expect("RK4 reaches 1e-6");
-    let dop_tol = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10]
+    let dop_tol = [1e-8, 3e-9, 1e-9, 3e-10]
         .into_iter()
         .find(|&tol| {
             let trace = dop853_trace(tol);
