@@ -16,55 +16,20 @@ use std::ptr::{null, null_mut};
 // ---------------------------------------------------------------------------------------------
 // Every function in every state
 
-/// Every exported function that takes a component.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Func {
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    FreeInstance,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    GetFMUstate,
-    SetFMUstate,
-    FreeFMUstate,
-    SerializedFMUstateSize,
-    SerializeFMUstate,
-    DeSerializeFMUstate,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
-    EnterEventMode,
-    NewDiscreteStates,
-    EnterContinuousTimeMode,
-    CompletedIntegratorStep,
-    SetTime,
-    SetContinuousStates,
-    GetDerivatives,
-    GetEventIndicators,
-    GetContinuousStates,
-    GetNominalsOfContinuousStates,
+/// Declares `Func` and the list `FUNCS` of all its values from one list of names.
+macro_rules! functions {
+    ($($name:ident),* $(,)?) => {
+        /// Every exported function that takes a component.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        enum Func {
+            $($name),*
+        }
+
+        const FUNCS: &[Func] = &[$(Func::$name),*];
+    };
 }
 
-use Func::*;
-
-const FUNCS: [Func; 41] = [
+functions!(
     SetDebugLogging,
     SetupExperiment,
     EnterInitializationMode,
@@ -106,7 +71,9 @@ const FUNCS: [Func; 41] = [
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
-];
+);
+
+use Func::*;
 
 impl Func {
     fn name(self) -> String {
@@ -282,7 +249,7 @@ fn gettable(state: State) -> bool {
 fn every_function_in_every_state_follows_the_fmi2_state_machine() {
     let mut checked = 0;
     for state in State::ALL {
-        for f in FUNCS {
+        for &f in FUNCS {
             let fmu = Fmu::in_state(state);
             if f == FreeInstance {
                 // Allowed in every state; it returns nothing, and must free everything (the ASan
@@ -320,7 +287,7 @@ fn every_function_in_every_state_follows_the_fmi2_state_machine() {
 
 #[test]
 fn every_function_refuses_a_null_component() {
-    for f in FUNCS {
+    for &f in FUNCS {
         assert_eq!(call(f, null_mut()), if f == FreeInstance { OK } else { ERROR }, "{}", f.name());
     }
     // The two functions without a component are static strings.
