@@ -215,6 +215,17 @@ class Figures:
         self.written += [png, self.out / f"{name}.csv"]
 
 
+def finish(fig, ax, xlabel: str, ylabel: str, title: str, legend: bool = True) -> None:
+    """Labels, title, legend and grid of a line figure, in the style of every figure here."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    if legend:
+        ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+
+
 def ring_xy(angles: np.ndarray, w: np.ndarray, scale: float = 1.0):
     """ISO 8855 x (forward) and z (up) of the ring points at `angles` from the downward vertical."""
     rr = RADIUS + scale * w
@@ -418,11 +429,7 @@ def run_cases(args, stop: float, out: Path, work: Path, figs: Figures) -> dict:
     )
     fig, ax = plt.subplots(figsize=(5, 3.2))
     ax.semilogx([n for n, _ in convergence], [-1e3 * w for _, w in convergence], "o-")
-    ax.set_xlabel("modes N")
-    ax.set_ylabel("steady deflection -contact.w [mm]")
-    ax.set_title("Steady deflection under 10 kN vs mode count (undamped)", fontsize=9)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "modes N", "steady deflection -contact.w [mm]", "Steady deflection under 10 kN vs mode count (undamped)", legend=False)
     fig.savefig(out / "mode_convergence.png", dpi=120)
     if args.docs is not None:
         fig.savefig(args.docs / "mode_convergence.png", dpi=80)
@@ -455,34 +462,20 @@ def run_cases(args, stop: float, out: Path, work: Path, figs: Figures) -> dict:
     fig, ax = plt.subplots(figsize=(6, 3.2))
     a, w = wrapped(ang, w_und)
     ax.plot(a, w, "b.-")
-    ax.set_xlabel("angle from the contact point [rad]")
-    ax.set_ylabel("w [m]")
-    ax.set_title("Fig. 3: steady radial deformation, undamped, 200 rad/s", fontsize=9)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "angle from the contact point [rad]", "w [m]", "Fig. 3: steady radial deformation, undamped, 200 rad/s", legend=False)
     figs.save(fig, "fig03_steady_profile_undamped", {"angle": a, "w": w})
 
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(t, und["axle.Fz"], "b-", lw=1, label="axle.Fz (FMU)")
     ax.plot(t, LOAD * (1 - np.cos(2 * np.pi * ref0["hub_frequency_hz"] * t)), "r:", lw=1, label="Eq. 26")
     ax.plot(t, und["axle.Fx"], "g-", lw=1, label="axle.Fx (FMU)")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("wheel centre load [N]")
-    ax.set_title(f"Fig. 4: wheel centre load, undamped ({f_hub:.2f} Hz)", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "time [s]", "wheel centre load [N]", f"Fig. 4: wheel centre load, undamped ({f_hub:.2f} Hz)")
     figs.save(fig, "fig04_wheel_load_undamped", {"time": t, "axle.Fz": und["axle.Fz"], "axle.Fx": und["axle.Fx"]})
 
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(t, und["contact.w"], "b-", lw=1, label="contact.w (FMU)")
     ax.axhline(und_eq["contact.w"][0], color="r", ls=":", lw=1, label="steady (Eq. 25)")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("w at the load point [m]")
-    ax.set_title("Fig. 5: radial deformation at the load point, undamped", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "time [s]", "w at the load point [m]", "Fig. 5: radial deformation at the load point, undamped")
     figs.save(fig, "fig05_contact_w_undamped", {"time": t, "contact.w": und["contact.w"]})
 
     fig, ax = plt.subplots(figsize=(4.6, 4.6))
@@ -501,36 +494,21 @@ def run_cases(args, stop: float, out: Path, work: Path, figs: Figures) -> dict:
     ax.plot(a, w1, "r.-", label="zeta 0.1, perturbation")
     ax.plot(a, w1x, "k--", lw=1, label="zeta 0.1, exact")
     ax.plot(a, w0, "b:", lw=1, label="undamped")
-    ax.set_xlabel("angle from the contact point [rad] (positive toward the front)")
-    ax.set_ylabel("w [m]")
-    ax.set_title("Fig. 7: steady radial deformation, modal damping 0.1, 200 rad/s", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "angle from the contact point [rad] (positive toward the front)", "w [m]", "Fig. 7: steady radial deformation, modal damping 0.1, 200 rad/s")
     figs.save(fig, "fig07_steady_profile_damped", {"angle": a, "w_perturbation": w1, "w_exact": w1x, "w_undamped": w0})
 
     d01 = results["z01"]
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(d01["time"], d01["axle.Fz"], "b-", lw=1, label="vertical axle.Fz")
     ax.plot(d01["time"], d01["axle.Fx"], "r--", lw=1, label="fore-and-aft axle.Fx")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("wheel centre load [N]")
-    ax.set_title("Fig. 8: wheel centre load, modal damping 0.1, 200 rad/s", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "time [s]", "wheel centre load [N]", "Fig. 8: wheel centre load, modal damping 0.1, 200 rad/s")
     figs.save(fig, "fig08_wheel_load_damped", {"time": d01["time"], "axle.Fz": d01["axle.Fz"], "axle.Fx": d01["axle.Fx"]})
 
     d001 = results["z001"]
     fig, ax = plt.subplots(figsize=(6, 3.2))
     ax.plot(d001["time"], d001["contact.w"], "b-", lw=0.8, label="zeta 0.01")
     ax.plot(d01["time"], d01["contact.w"], "r--", lw=1, label="zeta 0.1")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("w at the load point [m]")
-    ax.set_title("Fig. 9: radial deformation at the load point, 200 rad/s", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
+    finish(fig, ax, "time [s]", "w at the load point [m]", "Fig. 9: radial deformation at the load point, 200 rad/s")
     figs.save(fig, "fig09_contact_w_damped", {"time": d01["time"], "contact.w_zeta0.01": d001["contact.w"], "contact.w_zeta0.1": d01["contact.w"]})
 
     times = [tt for tt in FIG10_TIMES if tt <= stop + 1e-12]
