@@ -68,36 +68,39 @@ fn step_cost(c: &mut Criterion) {
 }
 
 /// The least arithmetic an exact discrete propagator needs: per mode a 4x4 real state update
-/// plus an input term (two inputs), on split arrays like the model's.
+/// plus an input term (two inputs). Stored as one array per matrix entry (structure of arrays),
+/// so that the loop over modes vectorizes as the model's does.
 struct BareKernel {
-    phi: Vec<[f64; 16]>,
-    gain: Vec<[f64; 8]>,
-    x: Vec<[f64; 4]>,
-    out: Vec<[f64; 4]>,
+    phi: [Vec<f64>; 16],
+    gain: [Vec<f64>; 8],
+    x: [Vec<f64>; 4],
+    out: [Vec<f64>; 4],
 }
 
 impl BareKernel {
     fn new(modes: usize) -> Self {
         let mut rng = StdRng::seed_from_u64(7);
-        let mut r = |scale: f64| rng.random_range(-scale..scale);
         let count = modes + 1;
+        let mut column = |scale: f64| (0..count).map(|_| rng.random_range(-scale..scale)).collect::<Vec<f64>>();
         Self {
-            phi: (0..count).map(|_| std::array::from_fn(|_| r(0.25))).collect(),
-            gain: (0..count).map(|_| std::array::from_fn(|_| r(1e-6))).collect(),
-            x: (0..count).map(|_| std::array::from_fn(|_| r(1e-3))).collect(),
-            out: vec![[0.0; 4]; count],
+            phi: std::array::from_fn(|_| column(0.25)),
+            gain: std::array::from_fn(|_| column(1e-6)),
+            x: std::array::from_fn(|_| column(1e-3)),
+            out: std::array::from_fn(|_| vec![0.0; count]),
         }
     }
 
     fn step(&mut self, u0: f64, u1: f64) {
-        for ((x, out), (p, g)) in self.x.iter().zip(self.out.iter_mut()).zip(self.phi.iter().zip(&self.gain)) {
-            for i in 0..4 {
-                out[i] = p[4 * i] * x[0]
-                    + p[4 * i + 1] * x[1]
-                    + p[4 * i + 2] * x[2]
-                    + p[4 * i + 3] * x[3]
-                    + g[2 * i] * u0
-                    + g[2 * i + 1] * u1;
+        let len = self.x[0].len();
+        let (p, g) = (&self.phi, &self.gain);
+        let [x0, x1, x2, x3] = &self.x;
+        let (x0, x1, x2, x3) = (&x0[..len], &x1[..len], &x2[..len], &x3[..len]);
+        for (i, out) in self.out.iter_mut().enumerate() {
+            let out = &mut out[..len];
+            let (p0, p1, p2, p3) = (&p[4 * i][..len], &p[4 * i + 1][..len], &p[4 * i + 2][..len], &p[4 * i + 3][..len]);
+            let (g0, g1) = (&g[2 * i][..len], &g[2 * i + 1][..len]);
+            for n in 0..len {
+                out[n] = p0[n] * x0[n] + p1[n] * x1[n] + p2[n] * x2[n] + p3[n] * x3[n] + g0[n] * u0 + g1[n] * u1;
             }
         }
         std::mem::swap(&mut self.x, &mut self.out);
@@ -115,7 +118,7 @@ fn bare_kernel(c: &mut Criterion) {
                 let load = loads[k & 1023];
                 k += 1;
                 kernel.step(load.contact_fz, load.contact_fx);
-                black_box(&kernel.x[1]);
+                black_box(&kernel.x[1][1]);
             })
         });
     }

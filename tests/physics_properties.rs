@@ -26,13 +26,13 @@ fn busy_inputs(omega: f64) -> Inputs {
 /// |dz_n| / max_n |z_n| and |dz'_n| / max_n |z'_n| (normalized globally, so the small high modes
 /// count at their true size).
 fn distance(a: &RefTire, b: &RefTire) -> f64 {
-    let (sa, sb) = (a.dynamic_state(), b.dynamic_state());
+    let (sa, sb) = (a.dynamic_state().contact_frame_modes, b.dynamic_state().contact_frame_modes);
     let disp = |m: &ref_tire::physics::ModeState| C::new(m.a, m.b);
     let rate = |m: &ref_tire::physics::ModeState| C::new(m.a_dot, m.b_dot);
     let mut worst: f64 = 0.0;
     for f in [disp, rate] {
-        let scale = sa.modes.iter().chain(&sb.modes).map(|m| f(m).norm()).fold(0.0, f64::max);
-        let diff = sa.modes.iter().zip(&sb.modes).map(|(x, y)| (f(x) - f(y)).norm()).fold(0.0, f64::max);
+        let scale = sa.iter().chain(&sb).map(|m| f(m).norm()).fold(0.0, f64::max);
+        let diff = sa.iter().zip(&sb).map(|(x, y)| (f(x) - f(y)).norm()).fold(0.0, f64::max);
         if scale > 0.0 {
             worst = worst.max(diff / scale);
         }

@@ -403,9 +403,8 @@ fn free_response_decays_at_the_table4_rates() {
         for (w, lambda) in table4 {
             let mut tire = RefTire::new(p, PropagatorKind::Perturbation).unwrap();
             tire.set_inputs(Inputs { omega: OMEGA_ISO, ..Default::default() }).unwrap();
-            let mut state = tire.dynamic_state();
-            state.modes[n] = ref_tire::physics::ModeState { a: 1e-3, b: 0.0, a_dot: 0.0, b_dot: w * 1e-3 };
-            tire.set_dynamic_state(&state).unwrap();
+            tire.set_mode_state(n, ref_tire::physics::ModeState { a: 1e-3, b: 0.0, a_dot: 0.0, b_dot: w * 1e-3 })
+                .unwrap();
             let t = 0.01;
             for _ in 0..100 {
                 tire.step(t / 100.0).unwrap();

@@ -535,7 +535,9 @@ fn absurd_finite_inputs_are_refused_at_the_step_and_undone() {
     let reference = Fmu::in_state(State::StepComplete);
     let fmu = Fmu::in_state(State::StepComplete);
     let t = 3e-4;
-    for (name, absurd) in [("omega", 1e307), ("omega", -1e300), ("contact.Fz", 1e308), ("hub.az", -1e308)] {
+    // (A contact force of 1e308 N is not among them: its hold response, about 1e-6 m/N, keeps the
+    // outputs of one step representable.)
+    for (name, absurd) in [("omega", 1e307), ("omega", -1e300), ("hub.az", -1e308)] {
         let normal = fmu.get_real(name);
         assert_eq!(fmu.set_real(name, absurd), OK);
         assert_eq!(fmu.do_step(t, 1e-4), ERROR, "{name} = {absurd}");

@@ -25,7 +25,7 @@
 //! ```
 //!
 //! conserved for every mode (K = k_n(0) > 0 for every mode of this tire: the Omega^2 terms
-//! cancel). The test reads a_n, b_n, a_n', b_n' and Theta from the FMU's serialized state.
+//! cancel). The test reads the modal state and Theta from the FMU's serialized state.
 
 mod fmi_support;
 
@@ -57,7 +57,8 @@ fn mode_energies(bytes: &[u8]) -> Vec<f64> {
     // The paper's Omega is minus the ISO wheel spin (src/physics/frame.rs).
     let omega = -tire["inputs"]["omega"].as_f64().unwrap();
     let (f, f_t) = (tire["inputs"]["contact_fz"].as_f64().unwrap(), tire["inputs"]["contact_fx"].as_f64().unwrap());
-    let modes = tire["modes"].as_array().unwrap();
+    // The state is held in the contact frame, y = z e^{-i n theta0} with theta0 = phi0 - Theta.
+    let modes = tire["contact_frame_modes"].as_array().unwrap();
     modes
         .iter()
         .enumerate()
@@ -70,8 +71,9 @@ fn mode_energies(bytes: &[u8]) -> Vec<f64> {
             let kappa = if n == 0 { 0.5 } else { 1.0 } / (PI * params.radius);
             let load = C::from_polar(1.0, nf * params.contact_angle) * kappa * C::new(f_t, nf * f);
             let rotor = C::from_polar(1.0, nf * theta);
-            let z = C::new(field("a"), field("b"));
-            let z_dot = C::new(field("a_dot"), field("b_dot"));
+            let to_ring = C::from_polar(1.0, nf * (params.contact_angle - theta));
+            let z = to_ring * C::new(field("a"), field("b"));
+            let z_dot = to_ring * C::new(field("a_dot"), field("b_dot"));
             let u = rotor * z;
             let u_dot = rotor * (z_dot + C::new(0.0, nf * omega) * z);
             mc.mass * u_dot.norm_sqr() / 2.0 + stiffness * (u - load / stiffness).norm_sqr() / 2.0

@@ -1,236 +1,424 @@
-//! The per-step arithmetic over all modes, on arrays of real and imaginary parts so that the loops
-//! over n vectorize. One step of mode n (see [`super::propagator`]):
+//! The per-step arithmetic over all modes.
+//!
+//! The state is held in the contact frame: y = z e^{-i n theta0}, y' = z' e^{-i n theta0}, with z
+//! the rotating-frame state of Eq. 11 and theta0 = phi0 - Theta the contact angle seen from the
+//! ring. The contact load is then constant over a step, and one step of mode n (see
+//! [`super::propagator`]) is
 //!
 //! ```text
-//! z+  = T00 z + T01 z' + H0 Q + R0 dQ
-//! z'+ = T10 z + T11 z' + H1 Q + R1 dQ,   Q = e^{i n theta0} kappa_n (F_t + i n f)
+//! y+  = e^{i n Omega h} (T00 y + T01 y') + H0 Q + R0 dQ
+//! y'+ = e^{i n Omega h} (T10 y + T11 y') + H1 Q + R1 dQ,   Q = kappa_n (F_t + i n f)
 //! ```
 //!
-//! with theta0 = phi0 - Theta(t+h) and kappa_n = 1/(pi r) (1/(2 pi r) for n = 0); dQ is the change
-//! of Q over the step (first-order hold). The hub-acceleration load on n = 1 is added by the caller.
+//! with kappa_n = 1/(pi r) (1/(2 pi r) for n = 0) and dQ the change of Q over the step
+//! (first-order hold). The rotation factor is folded into the cached transition, and the hold and
+//! ramp columns are stored per unit F_t and per unit f. The contact-point outputs are summed in
+//! the same pass.
+//!
+//! Modes are stored [`LANES`] to a block, real and imaginary parts in separate lanes, and the
+//! lanes are computed as SSE2 vectors (`wide::f64x2`, the baseline x86-64 target without
+//! `-C target-cpu`). Padding modes stay at rest.
 
 use num_complex::Complex64;
+use wide::f64x2;
 
 type C = Complex64;
 
-/// Complex values as separate real and imaginary arrays.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub(crate) struct Split {
-    pub re: Vec<f64>,
-    pub im: Vec<f64>,
+/// Modes per block.
+pub(crate) const LANES: usize = 2;
+type Lane = f64x2;
+
+#[inline(always)]
+fn scale(a: Lane, s: f64) -> Lane {
+    a * f64x2::splat(s)
 }
 
-impl Split {
-    pub fn zeros(len: usize) -> Self {
-        Self { re: vec![0.0; len], im: vec![0.0; len] }
+/// (a_re + i a_im)(b_re + i b_im), lane by lane.
+#[inline(always)]
+fn cmul(a_re: Lane, a_im: Lane, b_re: Lane, b_im: Lane) -> (Lane, Lane) {
+    (a_re * b_re - a_im * b_im, a_re * b_im + a_im * b_re)
+}
+
+/// Sets lane k of a vector.
+fn set_lane(vector: &mut Lane, k: usize, value: f64) {
+    let mut lanes = vector.to_array();
+    lanes[k] = value;
+    *vector = f64x2::from(lanes);
+}
+
+/// y and y' of [`LANES`] modes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct StateBlock {
+    y_re: Lane,
+    y_im: Lane,
+    u_re: Lane,
+    u_im: Lane,
+}
+
+/// (y, y') of every mode.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct ModalState {
+    blocks: Vec<StateBlock>,
+    modes: usize,
+}
+
+fn block_count(modes: usize) -> usize {
+    modes.div_ceil(LANES)
+}
+
+impl ModalState {
+    pub fn zeros(modes: usize) -> Self {
+        Self { blocks: vec![StateBlock::default(); block_count(modes)], modes }
     }
 
-    pub fn get(&self, n: usize) -> C {
-        C::new(self.re[n], self.im[n])
+    /// Number of modes (n = 0..len).
+    pub fn len(&self) -> usize {
+        self.modes
     }
 
-    pub fn set(&mut self, n: usize, value: C) {
-        self.re[n] = value.re;
-        self.im[n] = value.im;
+    pub fn y(&self, n: usize) -> C {
+        let (b, k) = (&self.blocks[n / LANES], n % LANES);
+        C::new(b.y_re.to_array()[k], b.y_im.to_array()[k])
+    }
+
+    pub fn y_dot(&self, n: usize) -> C {
+        let (b, k) = (&self.blocks[n / LANES], n % LANES);
+        C::new(b.u_re.to_array()[k], b.u_im.to_array()[k])
+    }
+
+    pub fn set(&mut self, n: usize, y: C, y_dot: C) {
+        assert!(n < self.modes, "mode {n} of {}", self.modes);
+        let (b, k) = (&mut self.blocks[n / LANES], n % LANES);
+        set_lane(&mut b.y_re, k, y.re);
+        set_lane(&mut b.y_im, k, y.im);
+        set_lane(&mut b.u_re, k, y_dot.re);
+        set_lane(&mut b.u_im, k, y_dot.im);
     }
 
     pub fn fill_zero(&mut self) {
-        self.re.fill(0.0);
-        self.im.fill(0.0);
+        self.blocks.fill(StateBlock::default());
     }
 }
 
-/// The cached discrete propagator of every mode for one (h, Omega).
+/// The response of (y, y') to one input, per unit of it: Re and Im in y, then in y'.
+type InputColumn = [Lane; 4];
+
+/// The step coefficients of [`LANES`] modes.
+#[derive(Clone, Copy, Debug, Default)]
+struct StepBlock {
+    /// e^{i n Omega h} T: re and im of T00, T01, T10, T11.
+    transition: [Lane; 8],
+    tangential_hold: InputColumn,
+    radial_hold: InputColumn,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct RampBlock {
+    tangential: InputColumn,
+    radial: InputColumn,
+}
+
+/// The cached discrete propagator of every mode for one (h, Omega), in the contact frame.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct StepTable {
-    pub t00: Split,
-    pub t01: Split,
-    pub t10: Split,
-    pub t11: Split,
-    pub h0: Split,
-    pub h1: Split,
-    pub r0: Split,
-    pub r1: Split,
+    blocks: Vec<StepBlock>,
+    ramps: Vec<RampBlock>,
+    /// Hold and ramp of mode n = 1 per unit modal load (y, y'), for the hub-acceleration load.
+    hub_hold: [C; 2],
+    hub_ramp: [C; 2],
+}
+
+fn set_column(column: &mut InputColumn, k: usize, to_y: C, to_y_dot: C) {
+    for (lane, value) in column.iter_mut().zip([to_y.re, to_y.im, to_y_dot.re, to_y_dot.im]) {
+        set_lane(lane, k, value);
+    }
 }
 
 impl StepTable {
-    pub fn zeros(len: usize) -> Self {
-        let z = || Split::zeros(len);
-        Self { t00: z(), t01: z(), t10: z(), t11: z(), h0: z(), h1: z(), r0: z(), r1: z() }
+    pub fn zeros(modes: usize) -> Self {
+        let count = block_count(modes);
+        Self {
+            blocks: vec![StepBlock::default(); count],
+            ramps: vec![RampBlock::default(); count],
+            hub_hold: [C::new(0.0, 0.0); 2],
+            hub_ramp: [C::new(0.0, 0.0); 2],
+        }
     }
 
-    pub fn set(&mut self, n: usize, step: &super::propagator::ModeStep) {
-        self.t00.set(n, step.transition[(0, 0)]);
-        self.t01.set(n, step.transition[(0, 1)]);
-        self.t10.set(n, step.transition[(1, 0)]);
-        self.t11.set(n, step.transition[(1, 1)]);
-        self.h0.set(n, step.hold[0]);
-        self.h1.set(n, step.hold[1]);
-        self.r0.set(n, step.ramp[0]);
-        self.r1.set(n, step.ramp[1]);
-    }
-}
-
-/// `phase[n] = e^{i n theta}` for n = 0..len, in eight interleaved recurrences so that the
-/// multiplications do not form one long dependency chain (rounding grows like n/8 ulp).
-pub(crate) fn fill_phases(theta: f64, phase: &mut Split) {
-    let len = phase.re.len();
-    let base = C::from_polar(1.0, theta);
-    let mut p = C::new(1.0, 0.0);
-    for n in 0..len.min(8) {
-        phase.set(n, p);
-        p *= base;
-    }
-    // p = e^{i 8 theta}
-    let (sr, si) = (p.re, p.im);
-    for n in 8..len {
-        let (pr, pi) = (phase.re[n - 8], phase.im[n - 8]);
-        phase.re[n] = pr * sr - pi * si;
-        phase.im[n] = pr * si + pi * sr;
+    /// Mode n's entries: `rotation` = e^{i n Omega h}; `tangential` and `radial` are the modal
+    /// loads per unit F_t and per unit f (kappa_n and i kappa_n n).
+    pub fn set(&mut self, n: usize, step: &super::propagator::ModeStep, rotation: C, tangential: C, radial: C) {
+        let (b, k) = (n / LANES, n % LANES);
+        let block = &mut self.blocks[b];
+        for (entry, value) in [(0, 0), (0, 1), (1, 0), (1, 1)].into_iter().enumerate() {
+            let t = rotation * step.transition[value];
+            set_lane(&mut block.transition[2 * entry], k, t.re);
+            set_lane(&mut block.transition[2 * entry + 1], k, t.im);
+        }
+        let (hold, ramp) = (&step.hold, &step.ramp);
+        set_column(&mut block.tangential_hold, k, hold[0] * tangential, hold[1] * tangential);
+        set_column(&mut block.radial_hold, k, hold[0] * radial, hold[1] * radial);
+        let ramp_block = &mut self.ramps[b];
+        set_column(&mut ramp_block.tangential, k, ramp[0] * tangential, ramp[1] * tangential);
+        set_column(&mut ramp_block.radial, k, ramp[0] * radial, ramp[1] * radial);
+        if n == 1 {
+            self.hub_hold = [hold[0], hold[1]];
+            self.hub_ramp = [ramp[0], ramp[1]];
+        }
     }
 }
 
-/// Load per unit of F_t and of f for each mode: Q = phase (kappa F_t + i kappa n f).
-#[derive(Clone, Debug, Default)]
-pub(crate) struct LoadGains {
-    pub tangential: Vec<f64>,
-    pub radial: Vec<f64>,
-}
-
-/// The contact loads held over a step (and their change over it).
+/// Contact-point output weights of [`LANES`] modes: w = sum w_y Im y, v = sum Re y,
+/// dw = sum (d_re Re y + d_im Im y + d'_re Re y' + d'_im Im y').
 #[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct ContactLoads {
+struct OutputBlock {
+    w_y: Lane,
+    /// d_re, d_im, d'_re, d'_im.
+    dw: [Lane; 4],
+}
+
+/// The weights of the contact-point outputs at one ring speed.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct OutputTable {
+    blocks: Vec<OutputBlock>,
+}
+
+impl OutputTable {
+    pub fn zeros(modes: usize) -> Self {
+        Self { blocks: vec![OutputBlock::default(); block_count(modes)] }
+    }
+
+    /// Mode n with dz/dt = rate_y z + rate_y_dot z' (row 0 of its generator) at ring speed
+    /// `omega`: w = -n Im y, dw = -n Im(rate_y y + rate_y_dot y' + i n Omega y).
+    pub fn set(&mut self, n: usize, rate_y: C, rate_y_dot: C, omega: f64) {
+        let (block, k, nf) = (&mut self.blocks[n / LANES], n % LANES, n as f64);
+        set_lane(&mut block.w_y, k, -nf);
+        set_lane(&mut block.dw[0], k, -nf * (rate_y.im + nf * omega));
+        set_lane(&mut block.dw[1], k, -nf * rate_y.re);
+        set_lane(&mut block.dw[2], k, -nf * rate_y_dot.im);
+        set_lane(&mut block.dw[3], k, -nf * rate_y_dot.re);
+    }
+}
+
+/// The contact loads held over a step (and their change over it), and the hub-acceleration
+/// modal load on n = 1 (contact frame).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct StepLoads {
     pub tangential: f64,
     pub radial: f64,
     pub tangential_change: f64,
     pub radial_change: f64,
+    pub hub: C,
+    pub hub_change: C,
 }
 
-/// One step of every mode from (z, z') into (z_next, z'_next). Returns false if any new value
-/// is not finite (the caller then keeps the old state).
-#[allow(clippy::too_many_arguments)]
+/// Contact-point outputs, and whether every new state value is finite.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StepSums {
+    pub w: f64,
+    pub v: f64,
+    pub dw: f64,
+    pub finite: bool,
+}
+
+#[derive(Clone, Copy, Default)]
+struct Accumulators {
+    w: Lane,
+    v: Lane,
+    dw: Lane,
+}
+
+impl Accumulators {
+    #[inline(always)]
+    fn add(&mut self, s: &StateBlock, o: &OutputBlock) {
+        self.w += o.w_y * s.y_im;
+        self.v += s.y_re;
+        self.dw += (o.dw[0] * s.y_re + o.dw[1] * s.y_im) + (o.dw[2] * s.u_re + o.dw[3] * s.u_im);
+    }
+
+    fn total(&self) -> (f64, f64, f64) {
+        let sum = |x: Lane| x.to_array().iter().sum();
+        (sum(self.w), sum(self.v), sum(self.dw))
+    }
+}
+
+/// column * input added to a state block.
+#[inline(always)]
+fn add_input(s: &mut StateBlock, column: &InputColumn, input: f64) {
+    let input = f64x2::splat(input);
+    s.y_re += column[0] * input;
+    s.y_im += column[1] * input;
+    s.u_re += column[2] * input;
+    s.u_im += column[3] * input;
+}
+
+/// One step of every mode from `state` into `next`, with the contact-point outputs of `next`.
+/// If `finite` is false, `next` holds a non-finite value and must not be used.
 pub(crate) fn advance(
-    z: &Split,
-    z_dot: &Split,
-    z_next: &mut Split,
-    z_dot_next: &mut Split,
+    state: &ModalState,
+    next: &mut ModalState,
     table: &StepTable,
-    phase: &Split,
-    gains: &LoadGains,
-    loads: &ContactLoads,
-) -> bool {
-    let len = z.re.len();
-    let (zr, zi, vr, vi) = (&z.re[..len], &z.im[..len], &z_dot.re[..len], &z_dot.im[..len]);
-    let (pr, pi) = (&phase.re[..len], &phase.im[..len]);
-    let (gt, gf) = (&gains.tangential[..len], &gains.radial[..len]);
-    let t = table;
-    let (a_re, a_im, b_re, b_im) = (&t.t00.re[..len], &t.t00.im[..len], &t.t01.re[..len], &t.t01.im[..len]);
-    let (c_re, c_im, d_re, d_im) = (&t.t10.re[..len], &t.t10.im[..len], &t.t11.re[..len], &t.t11.im[..len]);
-    let (h0r, h0i, h1r, h1i) = (&t.h0.re[..len], &t.h0.im[..len], &t.h1.re[..len], &t.h1.im[..len]);
-    let (r0r, r0i, r1r, r1i) = (&t.r0.re[..len], &t.r0.im[..len], &t.r1.re[..len], &t.r1.im[..len]);
-    let (out_zr, out_zi) = (&mut z_next.re[..len], &mut z_next.im[..len]);
-    let (out_vr, out_vi) = (&mut z_dot_next.re[..len], &mut z_dot_next.im[..len]);
-    let ramp = loads.tangential_change != 0.0 || loads.radial_change != 0.0;
-    for n in 0..len {
-        // Q = phase * (gt F_t + i gf f)
-        let (qr, qi) = (gt[n] * loads.tangential, gf[n] * loads.radial);
-        let (lr, li) = (pr[n] * qr - pi[n] * qi, pr[n] * qi + pi[n] * qr);
-        let mut new_zr =
-            a_re[n] * zr[n] - a_im[n] * zi[n] + b_re[n] * vr[n] - b_im[n] * vi[n] + h0r[n] * lr - h0i[n] * li;
-        let mut new_zi =
-            a_re[n] * zi[n] + a_im[n] * zr[n] + b_re[n] * vi[n] + b_im[n] * vr[n] + h0r[n] * li + h0i[n] * lr;
-        let mut new_vr =
-            c_re[n] * zr[n] - c_im[n] * zi[n] + d_re[n] * vr[n] - d_im[n] * vi[n] + h1r[n] * lr - h1i[n] * li;
-        let mut new_vi =
-            c_re[n] * zi[n] + c_im[n] * zr[n] + d_re[n] * vi[n] + d_im[n] * vr[n] + h1r[n] * li + h1i[n] * lr;
-        if ramp {
-            let (dqr, dqi) = (gt[n] * loads.tangential_change, gf[n] * loads.radial_change);
-            let (dr, di) = (pr[n] * dqr - pi[n] * dqi, pr[n] * dqi + pi[n] * dqr);
-            new_zr += r0r[n] * dr - r0i[n] * di;
-            new_zi += r0r[n] * di + r0i[n] * dr;
-            new_vr += r1r[n] * dr - r1i[n] * di;
-            new_vi += r1r[n] * di + r1i[n] * dr;
-        }
-        out_zr[n] = new_zr;
-        out_zi[n] = new_zi;
-        out_vr[n] = new_vr;
-        out_vi[n] = new_vi;
+    outputs: &OutputTable,
+    loads: &StepLoads,
+) -> StepSums {
+    if loads.tangential_change != 0.0 || loads.radial_change != 0.0 || loads.hub_change != C::new(0.0, 0.0) {
+        advance_modes::<true>(state, next, table, outputs, loads)
+    } else {
+        advance_modes::<false>(state, next, table, outputs, loads)
     }
-    all_finite(out_zr) && all_finite(out_zi) && all_finite(out_vr) && all_finite(out_vi)
 }
 
-/// True if no value is NaN or infinite (x * 0 is NaN exactly for those), with four independent
-/// accumulators so that the loop vectorizes.
-fn all_finite(values: &[f64]) -> bool {
-    let mut acc = [0.0f64; 4];
-    let chunks = values.chunks_exact(4);
-    let rest = chunks.remainder();
-    for c in chunks {
-        for k in 0..4 {
-            acc[k] += c[k] * 0.0;
+/// [`advance`], with the ramp terms compiled in or out. Non-finite values are caught by summing
+/// x * 0 (NaN exactly for NaN and infinite x) in the same pass.
+fn advance_modes<const RAMP: bool>(
+    state: &ModalState,
+    next: &mut ModalState,
+    table: &StepTable,
+    outputs: &OutputTable,
+    loads: &StepLoads,
+) -> StepSums {
+    let count = state.blocks.len();
+    let (old, new) = (&state.blocks[..count], &mut next.blocks[..count]);
+    let (steps, ramps, weights) = (&table.blocks[..count], &table.ramps[..count], &outputs.blocks[..count]);
+    let mut sums = Accumulators::default();
+    let mut check = f64x2::ZERO;
+    for b in 0..count {
+        let (s, t) = (&old[b], &steps[b].transition);
+        let (a_re, a_im) = cmul(t[0], t[1], s.y_re, s.y_im);
+        let (b_re, b_im) = cmul(t[2], t[3], s.u_re, s.u_im);
+        let (c_re, c_im) = cmul(t[4], t[5], s.y_re, s.y_im);
+        let (d_re, d_im) = cmul(t[6], t[7], s.u_re, s.u_im);
+        let mut n = StateBlock { y_re: a_re + b_re, y_im: a_im + b_im, u_re: c_re + d_re, u_im: c_im + d_im };
+        add_input(&mut n, &steps[b].tangential_hold, loads.tangential);
+        add_input(&mut n, &steps[b].radial_hold, loads.radial);
+        if RAMP {
+            add_input(&mut n, &ramps[b].tangential, loads.tangential_change);
+            add_input(&mut n, &ramps[b].radial, loads.radial_change);
         }
+        if b == 0 {
+            add_hub_load(&mut n, table, loads, RAMP);
+        }
+        check += (scale(n.y_re, 0.0) + scale(n.y_im, 0.0)) + (scale(n.u_re, 0.0) + scale(n.u_im, 0.0));
+        sums.add(&n, &weights[b]);
+        new[b] = n;
     }
-    let tail: f64 = rest.iter().map(|x| x * 0.0).sum();
-    (acc[0] + acc[1] + acc[2] + acc[3] + tail) == 0.0
+    let (w, v, dw) = sums.total();
+    StepSums { w, v, dw, finite: check.to_array().iter().sum::<f64>() == 0.0 }
 }
 
-/// Contact-point sums: w = -sum n Im(z e^{-i n theta0}), v = sum Re(z e^{-i n theta0}),
-/// dw = -sum n Im((d0 z + d1 z' + i n Omega z) e^{-i n theta0}), with `phase` = e^{i n theta0}.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn contact_sums(
-    z: &Split,
-    z_dot: &Split,
-    phase: &Split,
-    rate_z: &Split,
-    rate_z_dot: &Split,
-    omega: f64,
-) -> (f64, f64, f64) {
-    let len = z.re.len();
-    let (zr, zi, vr, vi) = (&z.re[..len], &z.im[..len], &z_dot.re[..len], &z_dot.im[..len]);
-    let (pr, pi) = (&phase.re[..len], &phase.im[..len]);
-    let (ar, ai, br, bi) = (&rate_z.re[..len], &rate_z.im[..len], &rate_z_dot.re[..len], &rate_z_dot.im[..len]);
-    let (mut w, mut v, mut dw) = (0.0, 0.0, 0.0);
-    for n in 0..len {
-        let nf = n as f64;
-        // z e^{-i n theta0} = z conj(phase)
-        let re = zr[n] * pr[n] + zi[n] * pi[n];
-        let im = zi[n] * pr[n] - zr[n] * pi[n];
-        v += re;
-        w -= nf * im;
-        // dz/dt + i n Omega z
-        let rr = ar[n] * zr[n] - ai[n] * zi[n] + br[n] * vr[n] - bi[n] * vi[n] - nf * omega * zi[n];
-        let ri = ar[n] * zi[n] + ai[n] * zr[n] + br[n] * vi[n] + bi[n] * vr[n] + nf * omega * zr[n];
-        dw -= nf * (ri * pr[n] - rr * pi[n]);
+/// The hub-acceleration load on mode n = 1 (lane 1 of block 0).
+fn add_hub_load(block: &mut StateBlock, table: &StepTable, loads: &StepLoads, ramp: bool) {
+    const { assert!(LANES >= 2) };
+    let mut y = table.hub_hold[0] * loads.hub;
+    let mut y_dot = table.hub_hold[1] * loads.hub;
+    if ramp {
+        y += table.hub_ramp[0] * loads.hub_change;
+        y_dot += table.hub_ramp[1] * loads.hub_change;
     }
-    (w, v, dw)
+    let lane_1 = |value: f64| f64x2::from([0.0, value]);
+    block.y_re += lane_1(y.re);
+    block.y_im += lane_1(y.im);
+    block.u_re += lane_1(y_dot.re);
+    block.u_im += lane_1(y_dot.im);
+}
+
+/// The contact-point outputs (w, v, dw) of a state, summed as [`advance`] sums them.
+pub(crate) fn contact_sums(state: &ModalState, outputs: &OutputTable) -> (f64, f64, f64) {
+    let mut sums = Accumulators::default();
+    for (s, o) in state.blocks.iter().zip(&outputs.blocks) {
+        sums.add(s, o);
+    }
+    sums.total()
+}
+
+/// -sum n Im(y_n rotor^n): the radial displacement where rotor = e^{i (phi0 - angle)}, by Horner's
+/// rule on the polynomial with coefficients n y_n.
+pub(crate) fn radial_displacement(state: &ModalState, rotor: C) -> f64 {
+    let mut sum = C::new(0.0, 0.0);
+    for n in (1..state.len()).rev() {
+        sum = sum * rotor + state.y(n) * n as f64;
+    }
+    -(sum * rotor).im
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// A table whose step copies the state, with zero inputs and unit output weights.
+    fn identity(modes: usize) -> (StepTable, OutputTable) {
+        let mut table = StepTable::zeros(modes);
+        let mut outputs = OutputTable::zeros(modes);
+        for b in &mut table.blocks {
+            b.transition[0] = f64x2::splat(1.0);
+            b.transition[6] = f64x2::splat(1.0);
+        }
+        for n in 0..modes {
+            outputs.set(n, C::new(0.0, 0.0), C::new(1.0, 0.0), 0.0);
+        }
+        (table, outputs)
+    }
+
     #[test]
-    fn phases_match_direct_evaluation() {
-        // 500 modes: the interleaved recurrence stays within ~70 ulp of e^{i n theta}.
-        let mut phase = Split::zeros(501);
-        fill_phases(0.7, &mut phase);
-        for n in 0..=500 {
-            let exact = C::from_polar(1.0, 0.7 * n as f64);
-            assert!((phase.get(n) - exact).norm() < 1e-13, "n = {n}");
+    fn non_finite_values_are_caught_in_every_component() {
+        for modes in [1, 2, 3, 7, 31] {
+            let (table, outputs) = identity(modes);
+            for bad in 0..modes {
+                for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    for component in 0..4 {
+                        let mut state = ModalState::zeros(modes);
+                        let mut parts = [0.0; 4];
+                        parts[component] = value;
+                        state.set(bad, C::new(parts[0], parts[1]), C::new(parts[2], parts[3]));
+                        let mut next = ModalState::zeros(modes);
+                        let sums = advance(&state, &mut next, &table, &outputs, &StepLoads::default());
+                        assert!(!sums.finite, "modes {modes}, mode {bad}, component {component}: {value}");
+                    }
+                }
+            }
+            let mut state = ModalState::zeros(modes);
+            for n in 0..modes {
+                state.set(n, C::new(1e300, -1e300), C::new(-1e300, 1e300));
+            }
+            let mut next = ModalState::zeros(modes);
+            assert!(advance(&state, &mut next, &table, &outputs, &StepLoads::default()).finite);
+            assert_eq!(next, state);
         }
     }
 
     #[test]
-    fn finiteness_check_sees_every_position() {
-        for len in [1, 3, 4, 7, 31] {
-            for bad in 0..len {
-                for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                    let mut v = vec![1.0; len];
-                    v[bad] = value;
-                    assert!(!all_finite(&v));
-                }
-            }
-            assert!(all_finite(&vec![1e300; len]));
+    fn step_sums_equal_the_sums_of_the_new_state() {
+        // The fused sums and contact_sums add in the same order: equal to the bit.
+        let modes = 31;
+        let (table, mut outputs) = identity(modes);
+        let mut state = ModalState::zeros(modes);
+        for n in 0..modes {
+            let x = n as f64;
+            state.set(n, C::new(x.sin(), x.cos()), C::new((2.0 * x).cos(), 0.3 * x));
+            outputs.set(n, C::new(-x, 0.5), C::new(1.0, 0.1 * x), 200.0);
+        }
+        let mut next = ModalState::zeros(modes);
+        let sums = advance(&state, &mut next, &table, &outputs, &StepLoads::default());
+        assert_eq!((sums.w, sums.v, sums.dw), contact_sums(&next, &outputs));
+        let direct_w: f64 = (0..modes).map(|n| -(n as f64) * state.y(n).im).sum();
+        assert!((sums.w - direct_w).abs() < 1e-12 * direct_w.abs().max(1.0));
+    }
+
+    #[test]
+    fn horner_sum_matches_direct_evaluation() {
+        // 500 modes of unit size: the two orders of summation agree to rounding (~1e-10 of the
+        // sum of |n y_n| = 1.25e5).
+        let modes = 501;
+        let mut state = ModalState::zeros(modes);
+        for n in 0..modes {
+            state.set(n, C::new((0.37 * n as f64).cos(), (0.91 * n as f64).sin()), C::new(0.0, 0.0));
+        }
+        for angle in [0.0, 0.3, 2.0, -1.1] {
+            let rotor = C::from_polar(1.0, angle);
+            let direct: f64 =
+                (0..modes).map(|n| -(state.y(n) * C::from_polar(1.0, angle * n as f64)).im * n as f64).sum();
+            let horner = radial_displacement(&state, rotor);
+            assert!((horner - direct).abs() < 1e-8, "angle {angle}: {horner} vs {direct}");
         }
     }
 }

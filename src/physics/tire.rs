@@ -1,7 +1,7 @@
 //! The REF tire: modal state, exact stepping, and outputs on demand.
 
 use super::frame::{self, AxleLoad, Inputs};
-use super::kernel::{ContactLoads, LoadGains, Split, StepTable, advance, contact_sums, fill_phases};
+use super::kernel::{ModalState, OutputTable, StepLoads, StepTable, advance, contact_sums, radial_displacement};
 use super::modal::{critical_speed, modal_coefficients};
 use super::params::{ParameterError, TireParameters};
 use super::propagator::{ModeModel, PropagatorKind};
@@ -45,8 +45,10 @@ pub struct DynamicState {
     pub ring_speed: f64,
     pub inputs: Inputs,
     pub input_rates: Inputs,
-    /// Modes n = 0..=N.
-    pub modes: Vec<ModeState>,
+    /// Modes n = 0..=N in the contact frame: a + i b and its rate, each times e^{-i n theta0}
+    /// (theta0 = phi0 - ring_angle), as the tire holds them. [`RefTire::mode_state`] gives the
+    /// rotating-frame values.
+    pub contact_frame_modes: Vec<ModeState>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -70,6 +72,12 @@ pub enum TireError {
     },
     /// A dynamic state that does not fit this model.
     InvalidState(&'static str),
+    /// An output of the stepped state would not be finite (an extreme parameter or input).
+    OutputOverflow {
+        time: f64,
+        output: &'static str,
+        value: f64,
+    },
 }
 
 impl fmt::Display for TireError {
@@ -86,6 +94,10 @@ impl fmt::Display for TireError {
                 write!(f, "no equilibrium exists under the current inputs: mode n = {mode} has no stiffness")
             }
             TireError::InvalidState(why) => write!(f, "invalid state: {why}"),
+            TireError::OutputOverflow { time, output, value } => write!(
+                f,
+                "at t = {time} s the step would make {output} = {value}, too large to represent (an extreme parameter or input); the state was not updated"
+            ),
         }
     }
 }
@@ -107,17 +119,17 @@ pub struct RefTire {
     models_omega: f64,
     steps: StepTable,
     steps_key: Option<(f64, f64)>,
-    /// dz/dt = rate_z z + rate_z_dot z' (generator row 0) per mode, for contact.dw.
-    rate_z: Split,
-    rate_z_dot: Split,
-    gains: LoadGains,
-    z: Split,
-    z_dot: Split,
-    z_next: Split,
-    z_dot_next: Split,
-    /// e^{i n theta0} at the current time, theta0 = phi0 - Theta.
-    phase: Split,
-    phase_next: Split,
+    /// Contact-point output weights at the ring speed of `models`.
+    output_weights: OutputTable,
+    /// Modal load per unit F_t and per unit f: kappa_n and i kappa_n n.
+    tangential_gains: Vec<C>,
+    radial_gains: Vec<C>,
+    /// The state in the contact frame: y = z e^{-i n theta0}, y' = z' e^{-i n theta0}, with z, z'
+    /// the rotating-frame state of Eq. 11 and theta0 = phi0 - Theta (see [`super::kernel`]).
+    state: ModalState,
+    next: ModalState,
+    /// The contact deformation of the current state.
+    contact: ContactDeformation,
     time: f64,
     ring_angle: f64,
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
@@ -159,18 +171,12 @@ impl RefTire {
             models_omega: f64::NAN,
             steps: StepTable::zeros(count),
             steps_key: None,
-            rate_z: Split::zeros(count),
-            rate_z_dot: Split::zeros(count),
-            gains: LoadGains {
-                tangential: (0..count).map(projection).collect(),
-                radial: (0..count).map(|n| projection(n) * n as f64).collect(),
-            },
-            z: Split::zeros(count),
-            z_dot: Split::zeros(count),
-            z_next: Split::zeros(count),
-            z_dot_next: Split::zeros(count),
-            phase: Split::zeros(count),
-            phase_next: Split::zeros(count),
+            output_weights: OutputTable::zeros(count),
+            tangential_gains: (0..count).map(|n| C::new(projection(n), 0.0)).collect(),
+            radial_gains: (0..count).map(|n| C::new(0.0, projection(n) * n as f64)).collect(),
+            state: ModalState::zeros(count),
+            next: ModalState::zeros(count),
+            contact: ContactDeformation::default(),
             time: 0.0,
             ring_angle: 0.0,
             ring_speed: 0.0,
@@ -184,7 +190,6 @@ impl RefTire {
             torsional_damping: super::modal::modal_damping(&params, 0),
         };
         tire.rebuild_models(0.0);
-        fill_phases(tire.contact_angle() - tire.ring_angle, &mut tire.phase);
         Ok(tire)
     }
 
@@ -246,8 +251,7 @@ impl RefTire {
             let mc = modal_coefficients(&self.params, n, omega_paper);
             let model = ModeModel::new(&mc, self.kind);
             let g = model.generator();
-            self.rate_z.set(n, g[(0, 0)]);
-            self.rate_z_dot.set(n, g[(0, 1)]);
+            self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper);
             self.models.push(model);
         }
         self.models_omega = omega_paper;
@@ -264,15 +268,17 @@ impl RefTire {
             return;
         }
         for (n, model) in self.models.iter().enumerate() {
-            self.steps.set(n, &model.step(n, omega_paper, h));
+            let rotation = C::from_polar(1.0, n as f64 * omega_paper * h);
+            let (tangential, radial) = (self.tangential_gains[n], self.radial_gains[n]);
+            self.steps.set(n, &model.step(n, omega_paper, h), rotation, tangential, radial);
         }
         self.steps_key = Some((h, omega_paper));
     }
 
-    /// The inertial load of an accelerating hub, i m_1 a (rotating frame: times e^{-i Theta}),
-    /// on n = 1 only (Eq. 14 with a uniform body force).
-    fn hub_load(&self, hub_acceleration: C, ring_angle: f64) -> C {
-        I * self.models[1].mass() * hub_acceleration * C::from_polar(1.0, -ring_angle)
+    /// The inertial load of an accelerating hub, i m_1 a, on n = 1 only (Eq. 14 with a uniform
+    /// body force). Rotating frame: times e^{-i Theta}; contact frame: times e^{-i phi0}.
+    fn hub_load(&self, hub_acceleration: C) -> C {
+        I * self.models[1].mass() * hub_acceleration * self.contact_rotor.conj()
     }
 
     /// Advances the state by h with the exact propagator. On error the state is unchanged.
@@ -286,41 +292,36 @@ impl RefTire {
         let end = frame::to_paper(&end_inputs);
         self.prepare_step(h, start.omega);
         let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
-        fill_phases(self.contact_angle() - ring_angle, &mut self.phase_next);
-        let loads = ContactLoads {
+        let loads = StepLoads {
             tangential: start.tangential,
             radial: start.radial,
             tangential_change: end.tangential - start.tangential,
             radial_change: end.radial - start.radial,
+            hub: self.hub_load(start.hub_acceleration),
+            hub_change: self.hub_load(end.hub_acceleration - start.hub_acceleration),
         };
-        let mut finite = advance(
-            &self.z,
-            &self.z_dot,
-            &mut self.z_next,
-            &mut self.z_dot_next,
-            &self.steps,
-            &self.phase_next,
-            &self.gains,
-            &loads,
-        );
-        if start.hub_acceleration != C::new(0.0, 0.0) || end.hub_acceleration != start.hub_acceleration {
-            let hold = self.hub_load(start.hub_acceleration, ring_angle);
-            let ramp = self.hub_load(end.hub_acceleration - start.hub_acceleration, ring_angle);
-            let s = &self.steps;
-            let z1 = self.z_next.get(1) + s.h0.get(1) * hold + s.r0.get(1) * ramp;
-            let z1_dot = self.z_dot_next.get(1) + s.h1.get(1) * hold + s.r1.get(1) * ramp;
-            finite &= z1.is_finite() && z1_dot.is_finite();
-            self.z_next.set(1, z1);
-            self.z_dot_next.set(1, z1_dot);
-        }
-        if !finite {
+        let sums = advance(&self.state, &mut self.next, &self.steps, &self.output_weights, &loads);
+        let refused = if sums.finite {
+            let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
+            let axle = self.axle_load_of(&self.next);
+            let outputs = [("contact.w", contact.w), ("contact.v", contact.v), ("contact.dw", contact.dw)];
+            let axle = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
+            match outputs.into_iter().chain(axle).find(|(_, v)| !v.is_finite()) {
+                Some((output, value)) => Some(TireError::OutputOverflow { time: self.time, output, value }),
+                None => {
+                    self.contact = contact;
+                    None
+                }
+            }
+        } else {
+            Some(TireError::Diverged { time: self.time })
+        };
+        if let Some(error) = refused {
             // The outputs use the models of the state's ring speed: put them back.
             self.sync_models();
-            return Err(TireError::Diverged { time: self.time });
+            return Err(error);
         }
-        std::mem::swap(&mut self.z, &mut self.z_next);
-        std::mem::swap(&mut self.z_dot, &mut self.z_dot_next);
-        std::mem::swap(&mut self.phase, &mut self.phase_next);
+        std::mem::swap(&mut self.state, &mut self.next);
         self.ring_angle = ring_angle;
         self.ring_speed = start.omega;
         self.time += h;
@@ -335,9 +336,8 @@ impl RefTire {
 
     /// Puts every mode at rest.
     pub fn set_at_rest(&mut self) {
-        for s in [&mut self.z, &mut self.z_dot] {
-            s.fill_zero();
-        }
+        self.state.fill_zero();
+        self.contact = ContactDeformation::default();
     }
 
     /// Puts every mode in the steady state of the current propagator under the current inputs,
@@ -347,11 +347,10 @@ impl RefTire {
         if self.models_omega.to_bits() != loads.omega.to_bits() {
             self.rebuild_models(loads.omega);
         }
-        let mut states = Vec::with_capacity(self.z.re.len());
-        for n in 0..self.z.re.len() {
-            let contact = self.phase.get(n)
-                * C::new(self.gains.tangential[n] * loads.tangential, self.gains.radial[n] * loads.radial);
-            let force = if n == 1 { contact + self.hub_load(loads.hub_acceleration, self.ring_angle) } else { contact };
+        let mut states = Vec::with_capacity(self.state.len());
+        for n in 0..self.state.len() {
+            let contact = self.tangential_gains[n] * loads.tangential + self.radial_gains[n] * loads.radial;
+            let force = if n == 1 { contact + self.hub_load(loads.hub_acceleration) } else { contact };
             let state = if force == C::new(0.0, 0.0) {
                 Vector2::zeros()
             } else {
@@ -360,45 +359,45 @@ impl RefTire {
             states.push(state);
         }
         for (n, s) in states.into_iter().enumerate() {
-            self.z.set(n, s[0]);
-            self.z_dot.set(n, s[1]);
+            self.state.set(n, s[0], s[1]);
         }
         self.ring_speed = loads.omega;
+        self.refresh_contact();
         Ok(())
     }
 
     /// Force and moment of the tire on the hub, ISO 8855. Only n = 1 loads the hub's force and
     /// n = 0 its moment: the sidewall springs and dampers integrated over the circumference.
     pub fn axle_load(&self) -> AxleLoad {
+        self.axle_load_of(&self.state)
+    }
+
+    fn axle_load_of(&self, state: &ModalState) -> AxleLoad {
         let r = self.params.radius;
-        // e^{i Theta} = e^{i phi0} conj(e^{i theta0}), from the phases of this time step.
-        let ring_to_fixed = self.contact_rotor * self.phase.get(1).conj();
-        let (z1, z1_dot) = (self.z.get(1), self.z_dot.get(1));
-        let force = I * PI * r * (z1 * self.hub_stiffness + z1_dot * self.hub_damping) * ring_to_fixed;
-        let torque =
-            2.0 * PI * r * r * (self.torsional_stiffness * self.z.re[0] + self.torsional_damping * self.z_dot.re[0]);
+        // Rotating frame to fixed: times e^{i Theta} = e^{i phi0} e^{-i theta0}.
+        let (y1, y1_dot) = (state.y(1), state.y_dot(1));
+        let force = I * PI * r * (y1 * self.hub_stiffness + y1_dot * self.hub_damping) * self.contact_rotor;
+        let (y0, y0_dot) = (state.y(0).re, state.y_dot(0).re);
+        let torque = 2.0 * PI * r * r * (self.torsional_stiffness * y0 + self.torsional_damping * y0_dot);
         frame::axle_to_iso(force, torque)
     }
 
     /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v'), from the
     /// state alone: the rate uses the ring speed of the last step, not a newly set omega.
     pub fn contact_deformation(&self) -> ContactDeformation {
-        let (w, v, dw) =
-            contact_sums(&self.z, &self.z_dot, &self.phase, &self.rate_z, &self.rate_z_dot, self.ring_speed);
-        ContactDeformation { w, v, dw }
+        self.contact
+    }
+
+    /// Recomputes the contact deformation of the state, with the models of its ring speed.
+    fn refresh_contact(&mut self) {
+        let (w, v, dw) = contact_sums(&self.state, &self.output_weights);
+        self.contact = ContactDeformation { w, v, dw };
     }
 
     /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
     /// positive toward the front). Costs N per angle.
     pub fn radial_displacement_at(&self, angle: f64) -> f64 {
-        let rotor = C::from_polar(1.0, -(angle - self.ring_angle));
-        let mut phase = C::new(1.0, 0.0);
-        let mut w = 0.0;
-        for n in 0..self.z.re.len() {
-            w -= n as f64 * (self.z.get(n) * phase).im;
-            phase *= rotor;
-        }
-        w
+        radial_displacement(&self.state, C::from_polar(1.0, self.contact_angle() - angle))
     }
 
     /// `out[k]` = radial displacement at `angles[k]`.
@@ -410,32 +409,58 @@ impl RefTire {
 
     /// The modal states n = 0..=N in the rotating frame.
     pub fn mode_states(&self) -> impl ExactSizeIterator<Item = ModeState> + '_ {
-        (0..self.z.re.len()).map(|n| self.mode_state(n))
+        (0..self.state.len()).map(|n| self.mode_state(n))
     }
 
+    /// e^{i n theta0}: contact frame to rotating frame for mode n.
+    fn contact_to_ring(&self, n: usize) -> C {
+        C::from_polar(1.0, n as f64 * (self.contact_angle() - self.ring_angle))
+    }
+
+    /// Mode n in the rotating frame (Eq. 11).
     pub fn mode_state(&self, n: usize) -> ModeState {
-        ModeState { a: self.z.re[n], b: self.z.im[n], a_dot: self.z_dot.re[n], b_dot: self.z_dot.im[n] }
+        let rotor = self.contact_to_ring(n);
+        let (z, z_dot) = (self.state.y(n) * rotor, self.state.y_dot(n) * rotor);
+        ModeState { a: z.re, b: z.im, a_dot: z_dot.re, b_dot: z_dot.im }
+    }
+
+    /// Sets mode n from its rotating-frame state (Eq. 11). Rejected if a value is not finite.
+    pub fn set_mode_state(&mut self, n: usize, state: ModeState) -> Result<(), TireError> {
+        if n >= self.state.len() {
+            return Err(TireError::InvalidState("the mode number exceeds this model's"));
+        }
+        if ![state.a, state.b, state.a_dot, state.b_dot].iter().all(|x| x.is_finite()) {
+            return Err(TireError::InvalidState("a value is not finite or out of range"));
+        }
+        let rotor = self.contact_to_ring(n).conj();
+        self.state.set(n, C::new(state.a, state.b) * rotor, C::new(state.a_dot, state.b_dot) * rotor);
+        self.refresh_contact();
+        Ok(())
     }
 
     pub fn dynamic_state(&self) -> DynamicState {
+        let contact_frame = |n: usize| {
+            let (y, y_dot) = (self.state.y(n), self.state.y_dot(n));
+            ModeState { a: y.re, b: y.im, a_dot: y_dot.re, b_dot: y_dot.im }
+        };
         DynamicState {
             time: self.time,
             ring_angle: self.ring_angle,
             ring_speed: self.ring_speed,
             inputs: self.inputs,
             input_rates: self.input_rates,
-            modes: self.mode_states().collect(),
+            contact_frame_modes: (0..self.state.len()).map(contact_frame).collect(),
         }
     }
 
     /// Restores a state from [`Self::dynamic_state`]. Rejected, leaving the tire unchanged, if
     /// it has another number of modes or anything non-finite.
     pub fn set_dynamic_state(&mut self, state: &DynamicState) -> Result<(), TireError> {
-        if state.modes.len() != self.z.re.len() {
+        if state.contact_frame_modes.len() != self.state.len() {
             return Err(TireError::InvalidState("the number of modes differs from this model's"));
         }
         let all_finite = [state.time, state.ring_angle, state.ring_speed].iter().all(|x| x.is_finite())
-            && state.modes.iter().all(|m| [m.a, m.b, m.a_dot, m.b_dot].iter().all(|x| x.is_finite()));
+            && state.contact_frame_modes.iter().all(|m| [m.a, m.b, m.a_dot, m.b_dot].iter().all(|x| x.is_finite()));
         if !all_finite || !(0.0..TAU).contains(&state.ring_angle) {
             return Err(TireError::InvalidState("a value is not finite or out of range"));
         }
@@ -446,12 +471,11 @@ impl RefTire {
         self.ring_speed = state.ring_speed;
         self.inputs = state.inputs;
         self.input_rates = state.input_rates;
-        for (n, m) in state.modes.iter().enumerate() {
-            self.z.set(n, C::new(m.a, m.b));
-            self.z_dot.set(n, C::new(m.a_dot, m.b_dot));
+        for (n, m) in state.contact_frame_modes.iter().enumerate() {
+            self.state.set(n, C::new(m.a, m.b), C::new(m.a_dot, m.b_dot));
         }
-        fill_phases(self.contact_angle() - self.ring_angle, &mut self.phase);
         self.sync_models();
+        self.refresh_contact();
         Ok(())
     }
 
