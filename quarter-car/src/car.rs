@@ -1,0 +1,448 @@
+//! The quarter car: body and hub on a suspension spring and damper, under gravity, driven by the
+//! tire's axle force; and the point contact that gives the tire its road force.
+
+use crate::params::{ParameterError, QuarterCarParameters};
+use nalgebra::{Matrix6, Vector6};
+use std::fmt;
+
+/// Positions [m] (z up, from the road datum) and velocities [m/s] of body and hub.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct State {
+    pub body_z: f64,
+    pub body_vz: f64,
+    pub hub_z: f64,
+    pub hub_vz: f64,
+}
+
+/// The inputs, held over a step (zero-order hold): all three are tire outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Force of the tire on the hub, z up [N] (the tire's `axle.Fz`).
+    pub axle_fz: f64,
+    /// Radial ring displacement at the contact point, positive outward [m] (`contact.w`).
+    pub contact_w: f64,
+    /// Rate of `contact_w` [m/s] (`contact.dw`).
+    pub contact_dw: f64,
+}
+
+impl Inputs {
+    pub fn named(&self) -> [(&'static str, f64); 3] {
+        [("axle.Fz", self.axle_fz), ("contact.w", self.contact_w), ("contact.dw", self.contact_dw)]
+    }
+}
+
+/// Everything the quarter car reports, at the current time, state and inputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Hub height [m], velocity [m/s] and acceleration [m/s^2], z up. `hub_az` depends directly
+    /// on the input `axle.Fz`.
+    pub hub_z: f64,
+    pub hub_vz: f64,
+    pub hub_az: f64,
+    /// Body height, velocity, acceleration. `body_az` does not depend on any input.
+    pub body_z: f64,
+    pub body_vz: f64,
+    pub body_az: f64,
+    /// Suspension force on the hub, z up [N] (on the body: the opposite).
+    pub suspension_force: f64,
+    /// Contact force of the road on the tread, positive toward the hub [N] (the tire's
+    /// `contact.Fz`). Depends directly on the inputs `contact.w` and `contact.dw`.
+    pub contact_fz: f64,
+    /// Penetration of the tread's contact point into the road [m]; negative: a gap. Depends
+    /// directly on `contact.w`.
+    pub penetration: f64,
+    /// Rate of the penetration [m/s]. Depends directly on `contact.dw`.
+    pub penetration_rate: f64,
+    /// Road height under the contact point [m] and the contact point's road coordinate [m].
+    pub road_z: f64,
+    pub road_x: f64,
+}
+
+/// The closed-form static equilibrium for a given tire deflection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equilibrium {
+    /// (m_s + m_h + m_ring) g [N].
+    pub contact_fz: f64,
+    /// (m_s + m_h) g [N]: the tire's static axle force.
+    pub axle_fz: f64,
+    /// -m_s g [N].
+    pub suspension_force: f64,
+    /// contact_fz / k_c [m].
+    pub penetration: f64,
+    /// road(x) - penetration + r + w [m].
+    pub hub_z: f64,
+    /// hub_z + l0 + suspension_force / k_s [m].
+    pub body_z: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum QuarterCarError {
+    Parameter(ParameterError),
+    /// An input that is NaN or infinite.
+    NonFiniteInput {
+        name: &'static str,
+        value: f64,
+    },
+    /// A step size that is not finite and > 0.
+    InvalidStep(f64),
+    /// A state with a value that is not finite.
+    InvalidState,
+}
+
+impl fmt::Display for QuarterCarError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            QuarterCarError::Parameter(e) => e.fmt(f),
+            QuarterCarError::NonFiniteInput { name, value } => write!(f, "input {name} = {value} is not finite"),
+            QuarterCarError::InvalidStep(h) => write!(f, "step size {h} must be finite and > 0"),
+            QuarterCarError::InvalidState => write!(f, "invalid state: a value is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for QuarterCarError {}
+
+impl From<ParameterError> for QuarterCarError {
+    fn from(e: ParameterError) -> Self {
+        QuarterCarError::Parameter(e)
+    }
+}
+
+/// The point contact, compression only: F = max(0, k_c delta + c_c delta_dot) for delta > 0,
+/// else 0. The damper cannot pull the tread onto the road.
+pub fn contact_force(stiffness: f64, damping: f64, penetration: f64, penetration_rate: f64) -> f64 {
+    if penetration > 0.0 { (stiffness * penetration + damping * penetration_rate).max(0.0) } else { 0.0 }
+}
+
+/// The quarter car with its contact, stepped exactly for a held axle force.
+///
+/// ```text
+/// F_s = k_s (z_b - z_h - l0) + c_s (v_b - v_h)              suspension force on the hub (z up)
+/// m_s a_b = -F_s - m_s g
+/// m_h a_h =  F_s + axle.Fz - m_h g
+/// x' = v = omega r                                            road coordinate of the contact point
+/// z_c = z_h - (r + w)                                         contact point height (w = contact.w)
+/// delta = road(x) - z_c,  delta' = road'(x) v - (v_h - dw)   penetration and its rate
+/// contact.Fz = max(0, k_c delta + c_c delta') if delta > 0, else 0
+/// ```
+///
+/// The tire's ring mass is not in m_h: the tire carries it and puts its inertia on the hub
+/// through axle.Fz when it receives the hub acceleration (hub.az + g).
+#[derive(Clone, Debug)]
+pub struct QuarterCar {
+    params: QuarterCarParameters,
+    state: State,
+    inputs: Inputs,
+    road_x: f64,
+    time: f64,
+    /// e^{A h} of the augmented system (z_b, v_b, z_h, v_h, axle.Fz, 1), and the h it is for.
+    propagator: Option<(f64, Matrix6<f64>)>,
+}
+
+fn check_finite(inputs: &Inputs) -> Result<(), QuarterCarError> {
+    match inputs.named().into_iter().find(|(_, v)| !v.is_finite()) {
+        Some((name, value)) => Err(QuarterCarError::NonFiniteInput { name, value }),
+        None => Ok(()),
+    }
+}
+
+impl QuarterCar {
+    /// A quarter car at t = 0, road x = 0, released at rest from the unloaded position: the tire
+    /// undeformed and just touching the road (z_h = road(0) + r), the spring at its free length
+    /// (z_b = z_h + l0). Inputs zero. See [`Self::place_unloaded`], [`Self::place_at_equilibrium`].
+    pub fn new(params: QuarterCarParameters) -> Result<Self, QuarterCarError> {
+        params.validate()?;
+        let mut car = Self {
+            params,
+            state: State::default(),
+            inputs: Inputs::default(),
+            road_x: 0.0,
+            time: 0.0,
+            propagator: None,
+        };
+        car.place_unloaded();
+        Ok(car)
+    }
+
+    pub fn parameters(&self) -> &QuarterCarParameters {
+        &self.params
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Sets the time (for FMI's start time) without touching the state.
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    pub fn road_x(&self) -> f64 {
+        self.road_x
+    }
+
+    /// Sets the state and the road coordinate (for FMU state snapshots). Rejected if any value
+    /// is not finite.
+    pub fn set_state(&mut self, state: State, road_x: f64) -> Result<(), QuarterCarError> {
+        let values = [state.body_z, state.body_vz, state.hub_z, state.hub_vz, road_x];
+        if !values.iter().all(|v| v.is_finite()) {
+            return Err(QuarterCarError::InvalidState);
+        }
+        self.state = state;
+        self.road_x = road_x;
+        Ok(())
+    }
+
+    /// Sets the inputs held over the next step. Rejected, leaving the car unchanged, if any is
+    /// not finite.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), QuarterCarError> {
+        check_finite(&inputs)?;
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    /// At rest, tire undeformed and touching the road at the current road x, spring unloaded.
+    /// This is the datum of the static sag: under gravity the car settles
+    /// [`Equilibrium::hub_z`] - (road + r) lower at the hub.
+    pub fn place_unloaded(&mut self) {
+        let hub_z = self.params.road.height(self.road_x) + self.params.radius;
+        self.state = State { body_z: hub_z + self.params.suspension_length, body_vz: 0.0, hub_z, hub_vz: 0.0 };
+    }
+
+    /// The closed-form static equilibrium on the road at the current x, for a tire whose contact
+    /// point is displaced by `contact_w` (the tire's static `contact.w` under the static contact
+    /// force and the ring's weight; negative). The quarter car cannot know the tire's compliance,
+    /// so the tire provides it.
+    pub fn equilibrium(&self, contact_w: f64) -> Equilibrium {
+        let p = &self.params;
+        let contact_fz = p.static_contact_force();
+        let suspension_force = p.static_suspension_force();
+        let penetration = contact_fz / p.contact_stiffness;
+        let hub_z = p.road.height(self.road_x) - penetration + p.radius + contact_w;
+        let body_z = hub_z + p.suspension_length + suspension_force / p.suspension_stiffness;
+        Equilibrium { contact_fz, axle_fz: p.static_axle_force(), suspension_force, penetration, hub_z, body_z }
+    }
+
+    /// Puts body and hub at rest in the static equilibrium for the tire deflection `contact_w`,
+    /// and sets the inputs to their static values (axle.Fz = (m_s + m_h) g, contact.w =
+    /// `contact_w`, contact.dw = 0). Every output is then the equilibrium's: contact.Fz =
+    /// (m_s + m_h + m_ring) g whatever `contact_w` is, hub.az = body.az = 0. A master sets the
+    /// real inputs afterwards. Rejected if `contact_w` is not finite.
+    pub fn place_at_equilibrium(&mut self, contact_w: f64) -> Result<(), QuarterCarError> {
+        let inputs = Inputs { axle_fz: self.params.static_axle_force(), contact_w, contact_dw: 0.0 };
+        check_finite(&inputs)?;
+        let e = self.equilibrium(contact_w);
+        self.state = State { body_z: e.body_z, body_vz: 0.0, hub_z: e.hub_z, hub_vz: 0.0 };
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    fn suspension_force(&self, s: &State) -> f64 {
+        let p = &self.params;
+        p.suspension_stiffness * (s.body_z - s.hub_z - p.suspension_length)
+            + p.suspension_damping * (s.body_vz - s.hub_vz)
+    }
+
+    /// The outputs at the current time from the state and the current inputs.
+    pub fn outputs(&self) -> Outputs {
+        let p = &self.params;
+        let s = &self.state;
+        let suspension_force = self.suspension_force(s);
+        let road_z = p.road.height(self.road_x);
+        let contact_z = s.hub_z - (p.radius + self.inputs.contact_w);
+        let penetration = road_z - contact_z;
+        let penetration_rate = p.road.slope(self.road_x) * p.road_speed() - (s.hub_vz - self.inputs.contact_dw);
+        Outputs {
+            hub_z: s.hub_z,
+            hub_vz: s.hub_vz,
+            hub_az: (suspension_force + self.inputs.axle_fz) / p.hub_mass - p.gravity,
+            body_z: s.body_z,
+            body_vz: s.body_vz,
+            body_az: -suspension_force / p.body_mass - p.gravity,
+            suspension_force,
+            contact_fz: contact_force(p.contact_stiffness, p.contact_damping, penetration, penetration_rate),
+            penetration,
+            penetration_rate,
+            road_z,
+            road_x: self.road_x,
+        }
+    }
+
+    /// The generator of the augmented linear system y = (z_b, v_b, z_h, v_h, axle.Fz, 1):
+    /// y' = A y, with the held axle force and the constants (gravity, free length) as states
+    /// of zero rate.
+    pub fn generator(&self) -> Matrix6<f64> {
+        let p = &self.params;
+        let (ms, mh, k, c, l0, g) =
+            (p.body_mass, p.hub_mass, p.suspension_stiffness, p.suspension_damping, p.suspension_length, p.gravity);
+        #[rustfmt::skip]
+        let a = Matrix6::new(
+            0.0,     1.0,     0.0,     0.0,     0.0,      0.0,
+            -k / ms, -c / ms, k / ms,  c / ms,  0.0,      k * l0 / ms - g,
+            0.0,     0.0,     0.0,     1.0,     0.0,      0.0,
+            k / mh,  c / mh,  -k / mh, -c / mh, 1.0 / mh, -k * l0 / mh - g,
+            0.0,     0.0,     0.0,     0.0,     0.0,      0.0,
+            0.0,     0.0,     0.0,     0.0,     0.0,      0.0,
+        );
+        a
+    }
+
+    /// Advances by h with the axle force held: exactly (matrix exponential of the augmented
+    /// linear system, rebuilt only when h changes), so the quarter car adds no step error of
+    /// its own. The road coordinate advances by omega r h. On error the car is unchanged.
+    pub fn step(&mut self, h: f64) -> Result<(), QuarterCarError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(QuarterCarError::InvalidStep(h));
+        }
+        let phi = match self.propagator {
+            Some((key, phi)) if key.to_bits() == h.to_bits() => phi,
+            _ => {
+                let phi = (self.generator() * h).exp();
+                self.propagator = Some((h, phi));
+                phi
+            }
+        };
+        let s = &self.state;
+        let y = Vector6::new(s.body_z, s.body_vz, s.hub_z, s.hub_vz, self.inputs.axle_fz, 1.0);
+        let y = phi * y;
+        let next = State { body_z: y[0], body_vz: y[1], hub_z: y[2], hub_vz: y[3] };
+        let road_x = self.road_x + self.params.road_speed() * h;
+        if ![next.body_z, next.body_vz, next.hub_z, next.hub_vz, road_x].iter().all(|v| v.is_finite()) {
+            return Err(QuarterCarError::InvalidState);
+        }
+        self.state = next;
+        self.road_x = road_x;
+        self.time += h;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::RoadProfile;
+
+    fn rk4(car: &QuarterCar, y: [f64; 4], h: f64, steps: usize) -> [f64; 4] {
+        // The same equations, written out, by classical RK4.
+        let p = *car.parameters();
+        let u = car.inputs().axle_fz;
+        let f = |y: &[f64; 4]| {
+            let fs =
+                p.suspension_stiffness * (y[0] - y[2] - p.suspension_length) + p.suspension_damping * (y[1] - y[3]);
+            [y[1], -fs / p.body_mass - p.gravity, y[3], (fs + u) / p.hub_mass - p.gravity]
+        };
+        let add = |y: &[f64; 4], k: &[f64; 4], s: f64| std::array::from_fn::<f64, 4, _>(|i| y[i] + s * k[i]);
+        let mut y = y;
+        for _ in 0..steps {
+            let k1 = f(&y);
+            let k2 = f(&add(&y, &k1, h / 2.0));
+            let k3 = f(&add(&y, &k2, h / 2.0));
+            let k4 = f(&add(&y, &k3, h));
+            y = std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        }
+        y
+    }
+
+    #[test]
+    fn exact_step_matches_fine_rk4() {
+        // One exact step of 0.05 s (a sixth of the body period, longer than any co-simulation
+        // step) against 20000 RK4 steps (error ~ (h w_hop)^4 ~ 1e-14 per unit): 1e-11 m, 1e-9 m/s.
+        let mut car = QuarterCar::new(QuarterCarParameters::default()).unwrap();
+        car.set_inputs(Inputs { axle_fz: 5000.0, ..Default::default() }).unwrap();
+        let s = car.state();
+        let y0 = [s.body_z, s.body_vz, s.hub_z, s.hub_vz];
+        let reference = rk4(&car, y0, 0.05 / 20000.0, 20000);
+        car.step(0.05).unwrap();
+        let s = car.state();
+        let got = [s.body_z, s.body_vz, s.hub_z, s.hub_vz];
+        for i in 0..4 {
+            let tol = if i % 2 == 0 { 1e-11 } else { 1e-9 };
+            assert!((got[i] - reference[i]).abs() < tol, "component {i}: {} vs {}", got[i], reference[i]);
+        }
+        assert!((car.time() - 0.05).abs() < 1e-15);
+        assert!((car.road_x() - 0.05 * 60.0 * 0.285).abs() < 1e-15);
+    }
+
+    #[test]
+    fn steps_compose() {
+        // Ten steps of h equal one of 10 h (exact propagation; rounding ~1e-15 of 0.6 m).
+        let mut a = QuarterCar::new(QuarterCarParameters::default()).unwrap();
+        a.set_inputs(Inputs { axle_fz: 3000.0, ..Default::default() }).unwrap();
+        let mut b = a.clone();
+        for _ in 0..10 {
+            a.step(1e-3).unwrap();
+        }
+        b.step(1e-2).unwrap();
+        let (sa, sb) = (a.state(), b.state());
+        assert!((sa.hub_z - sb.hub_z).abs() < 1e-13 && (sa.hub_vz - sb.hub_vz).abs() < 1e-12, "{sa:?} {sb:?}");
+        assert!((sa.body_z - sb.body_z).abs() < 1e-13 && (sa.body_vz - sb.body_vz).abs() < 1e-12);
+    }
+
+    #[test]
+    fn equilibrium_is_at_rest_and_carries_the_weight() {
+        let p = QuarterCarParameters {
+            road: RoadProfile { start: -1.0, ..RoadProfile::default_cleat() },
+            ..Default::default()
+        };
+        let mut car = QuarterCar::new(p).unwrap();
+        let w = -0.0096;
+        car.place_at_equilibrium(w).unwrap();
+        let o = car.outputs();
+        let e = car.equilibrium(w);
+        // Rounding of ~1 m positions times k_c = 2e6: 1e-9 N; accelerations 1e-12.
+        assert!((o.contact_fz - p.static_contact_force()).abs() < 1e-9, "{o:?}");
+        assert!(o.hub_az.abs() < 1e-12 && o.body_az.abs() < 1e-12, "{o:?}");
+        assert!((o.penetration - e.penetration).abs() < 1e-15);
+        assert_eq!(o.road_z, 0.0);
+        // Stepping with the static axle force held leaves it in place.
+        for _ in 0..1000 {
+            car.step(1e-3).unwrap();
+        }
+        let s = car.state();
+        assert!((s.hub_z - e.hub_z).abs() < 1e-12 && s.hub_vz.abs() < 1e-11, "{s:?}");
+        assert!((s.body_z - e.body_z).abs() < 1e-12 && s.body_vz.abs() < 1e-11, "{s:?}");
+    }
+
+    #[test]
+    fn contact_is_compression_only() {
+        assert_eq!(contact_force(1e6, 100.0, -1e-3, -5.0), 0.0);
+        assert_eq!(contact_force(1e6, 100.0, 0.0, 5.0), 0.0);
+        assert_eq!(contact_force(1e6, 100.0, 1e-3, -20.0), 0.0);
+        assert_eq!(contact_force(1e6, 100.0, 1e-3, 5.0), 1500.0);
+    }
+
+    #[test]
+    fn signs_of_the_contact() {
+        // Hub 1 mm lower than touching with the tread undeformed: 1 mm penetration. The tread
+        // deflected inward by 1 mm (w = -1e-3) takes that up: no penetration. The hub moving down
+        // and the tread moving out both increase it.
+        let p = QuarterCarParameters::default();
+        let mut car = QuarterCar::new(p).unwrap();
+        let s = car.state();
+        car.set_state(State { hub_z: s.hub_z - 1e-3, hub_vz: -0.5, ..s }, 0.0).unwrap();
+        assert!((car.outputs().penetration - 1e-3).abs() < 1e-15);
+        assert!((car.outputs().penetration_rate - 0.5).abs() < 1e-15);
+        car.set_inputs(Inputs { contact_w: -1e-3, contact_dw: 0.5, ..Default::default() }).unwrap();
+        assert!(car.outputs().penetration.abs() < 1e-15);
+        assert!((car.outputs().penetration_rate - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_values_are_refused() {
+        let mut car = QuarterCar::new(QuarterCarParameters::default()).unwrap();
+        let before = car.clone().outputs();
+        assert!(car.set_inputs(Inputs { contact_w: f64::NAN, ..Default::default() }).is_err());
+        assert!(car.step(0.0).is_err() && car.step(f64::INFINITY).is_err() && car.step(-1.0).is_err());
+        assert!(car.place_at_equilibrium(f64::INFINITY).is_err());
+        assert_eq!(car.outputs(), before);
+        assert!(QuarterCar::new(QuarterCarParameters { radius: 0.0, ..Default::default() }).is_err());
+    }
+}

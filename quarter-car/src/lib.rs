@@ -1,0 +1,21 @@
+//! A quarter car on a point-contact road, to drive the REF tire (`ref_tire`) in co-simulation.
+//! No FMI here: this is the physics, as `ref_tire::physics` is for the tire.
+//!
+//! - [`params`]: masses, suspension, gravity, wheel spin, contact penalty, road; validation.
+//! - [`road`]: the road profiles (flat, step, cleat, sine), height and slope.
+//! - [`car`]: the body-hub dynamics, stepped exactly for a held axle force, the contact force,
+//!   and the closed-form static equilibrium.
+//!
+//! Coupling with the tire (docs/cosimulation.md): the tire gives `axle.Fz`, `contact.w` and
+//! `contact.dw`; the quarter car gives back `contact.Fz` (from the penetration of the deformed
+//! tread into the road) and `hub.az` (the tire takes hub.az + g, so that its ring has weight and
+//! inertia). The tire's outputs have no direct feedthrough, the quarter car's `contact.Fz` and
+//! `hub.az` do: evaluate the tire first at each communication point.
+
+pub mod car;
+pub mod params;
+pub mod road;
+
+pub use car::{Equilibrium, Inputs, Outputs, QuarterCar, QuarterCarError, State, contact_force};
+pub use params::{DEFAULT_RING_MASS, Parameter, ParameterError, QuarterCarParameters};
+pub use road::{ProfileKind, RoadProfile};
