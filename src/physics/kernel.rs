@@ -341,6 +341,26 @@ pub(crate) fn radial_displacement(state: &ModalState, rotor: C) -> f64 {
     -(sum * rotor).im
 }
 
+/// [`radial_displacement`] for up to [`PROFILE_CHUNK`] rotors at once: the Horner chains of the
+/// angles are interleaved, so that they do not wait on each other.
+pub(crate) fn radial_displacements(state: &ModalState, rotors: &[C], out: &mut [f64]) {
+    for (rotors, out) in rotors.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
+        let mut sums = [C::new(0.0, 0.0); PROFILE_CHUNK];
+        for n in (1..state.len()).rev() {
+            let coefficient = state.y(n) * n as f64;
+            for (sum, rotor) in sums.iter_mut().zip(rotors) {
+                *sum = *sum * rotor + coefficient;
+            }
+        }
+        for ((w, sum), rotor) in out.iter_mut().zip(sums).zip(rotors) {
+            *w = -(sum * rotor).im;
+        }
+    }
+}
+
+/// Angles evaluated together by [`radial_displacements`].
+pub(crate) const PROFILE_CHUNK: usize = 8;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -419,6 +439,14 @@ mod tests {
                 (0..modes).map(|n| -(state.y(n) * C::from_polar(1.0, angle * n as f64)).im * n as f64).sum();
             let horner = radial_displacement(&state, rotor);
             assert!((horner - direct).abs() < 1e-8, "angle {angle}: {horner} vs {direct}");
+        }
+        // The interleaved chains do the same arithmetic per angle: equal to the bit, for a count
+        // of angles that is not a multiple of the chunk.
+        let rotors: Vec<C> = (0..19).map(|k| C::from_polar(1.0, 0.1 + 0.3 * k as f64)).collect();
+        let mut batch = vec![0.0; rotors.len()];
+        radial_displacements(&state, &rotors, &mut batch);
+        for (w, rotor) in batch.iter().zip(&rotors) {
+            assert_eq!(*w, radial_displacement(&state, *rotor));
         }
     }
 }

@@ -1,7 +1,10 @@
 //! The REF tire: modal state, exact stepping, and outputs on demand.
 
 use super::frame::{self, AxleLoad, Inputs};
-use super::kernel::{ModalState, OutputTable, StepLoads, StepTable, advance, contact_sums, radial_displacement};
+use super::kernel::{
+    ModalState, OutputTable, PROFILE_CHUNK, StepLoads, StepTable, advance, contact_sums, radial_displacement,
+    radial_displacements,
+};
 use super::modal::{critical_speed, modal_coefficients};
 use super::params::{ParameterError, TireParameters};
 use super::propagator::{ModeModel, PropagatorKind};
@@ -400,10 +403,15 @@ impl RefTire {
         radial_displacement(&self.state, C::from_polar(1.0, self.contact_angle() - angle))
     }
 
-    /// `out[k]` = radial displacement at `angles[k]`.
+    /// `out[k]` = radial displacement at `angles[k]`, as [`Self::radial_displacement_at`] gives
+    /// it, several angles at a time.
     pub fn radial_profile(&self, angles: &[f64], out: &mut [f64]) {
-        for (w, &angle) in out.iter_mut().zip(angles) {
-            *w = self.radial_displacement_at(angle);
+        let mut rotors = [C::new(0.0, 0.0); PROFILE_CHUNK];
+        for (angles, out) in angles.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
+            for (rotor, angle) in rotors.iter_mut().zip(angles) {
+                *rotor = C::from_polar(1.0, self.contact_angle() - angle);
+            }
+            radial_displacements(&self.state, &rotors[..angles.len().min(out.len())], out);
         }
     }
 
