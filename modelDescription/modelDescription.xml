@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from src/variables.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTire" guid="{366037a5-6538-579b-ba4f-d5c8cbe926f4}" description="Ring-on-elastic-foundation (REF) tire model of Wei, Nasdala and Rothert (2009) as an FMI 2.0 co-simulation FMU" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTire" guid="{fffd32fa-c848-5138-b9f3-ed5f6db7858b}" description="Ring-on-elastic-foundation (REF) tire model of Wei, Nasdala and Rothert (2009) as an FMI 2.0 co-simulation FMU" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -89,265 +89,267 @@
     <ScalarVariable name="contact.phi" valueReference="12" description="Fixed-frame angle of the contact point from the downward vertical, positive toward the front" causality="parameter" variability="fixed">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="init.equilibrium" valueReference="13" description="Start in the steady state under the start inputs instead of at rest" causality="parameter" variability="fixed">
+    <ScalarVariable name="gravity" valueReference="13" description="Gravitational acceleration acting on the ring, downward (-z ISO); 0 in the paper&apos;s cases" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.equilibrium" valueReference="14" description="Start in the steady state under the start inputs instead of at rest" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="14" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
+    <ScalarVariable name="omega" valueReference="15" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
       <Real unit="rad/s" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.Fz" valueReference="15" description="Radial contact force at contact.phi, positive when the road pushes the tread toward the hub" causality="input" variability="continuous">
+    <ScalarVariable name="contact.Fz" valueReference="16" description="Radial contact force at contact.phi, positive when the road pushes the tread toward the hub" causality="input" variability="continuous">
       <Real unit="N" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.Fx" valueReference="16" description="Tangential contact force at contact.phi along the ring&apos;s tangent, positive forward (+x at contact.phi = 0)" causality="input" variability="continuous">
+    <ScalarVariable name="contact.Fx" valueReference="17" description="Tangential contact force at contact.phi along the ring&apos;s tangent, positive forward (+x at contact.phi = 0)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.ax" valueReference="17" description="Hub acceleration, x forward (ISO 8855)" causality="input" variability="continuous">
+    <ScalarVariable name="hub.ax" valueReference="18" description="Hub acceleration, x forward (ISO 8855)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.az" valueReference="18" description="Hub acceleration, z up (ISO 8855)" causality="input" variability="continuous">
+    <ScalarVariable name="hub.az" valueReference="19" description="Hub acceleration, z up (ISO 8855)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.Fx" valueReference="19" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.Fx" valueReference="20" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.Fz" valueReference="20" description="Force of the tire on the hub, z up (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.Fz" valueReference="21" description="Force of the tire on the hub, z up (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.My" valueReference="21" description="Moment of the tire on the hub about y (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.My" valueReference="22" description="Moment of the tire on the hub about y (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.w" valueReference="22" description="Radial ring displacement at the contact point, positive outward (negative under load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.w" valueReference="23" description="Radial ring displacement at the contact point, positive outward (negative under load)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.v" valueReference="23" description="Tangential ring displacement at the contact point, positive in the direction of contact.Fx" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.v" valueReference="24" description="Tangential ring displacement at the contact point, positive in the direction of contact.Fx" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.dw" valueReference="24" description="Rate of contact.w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.dw" valueReference="25" description="Rate of contact.w" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[1]" valueReference="25" description="Radial ring displacement at contact.phi + 0 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[1]" valueReference="26" description="Radial ring displacement at contact.phi + 0 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[2]" valueReference="26" description="Radial ring displacement at contact.phi + 5 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[2]" valueReference="27" description="Radial ring displacement at contact.phi + 5 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[3]" valueReference="27" description="Radial ring displacement at contact.phi + 10 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[3]" valueReference="28" description="Radial ring displacement at contact.phi + 10 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[4]" valueReference="28" description="Radial ring displacement at contact.phi + 15 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[4]" valueReference="29" description="Radial ring displacement at contact.phi + 15 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[5]" valueReference="29" description="Radial ring displacement at contact.phi + 20 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[5]" valueReference="30" description="Radial ring displacement at contact.phi + 20 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[6]" valueReference="30" description="Radial ring displacement at contact.phi + 25 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[6]" valueReference="31" description="Radial ring displacement at contact.phi + 25 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[7]" valueReference="31" description="Radial ring displacement at contact.phi + 30 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[7]" valueReference="32" description="Radial ring displacement at contact.phi + 30 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[8]" valueReference="32" description="Radial ring displacement at contact.phi + 35 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[8]" valueReference="33" description="Radial ring displacement at contact.phi + 35 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[9]" valueReference="33" description="Radial ring displacement at contact.phi + 40 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[9]" valueReference="34" description="Radial ring displacement at contact.phi + 40 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[10]" valueReference="34" description="Radial ring displacement at contact.phi + 45 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[10]" valueReference="35" description="Radial ring displacement at contact.phi + 45 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[11]" valueReference="35" description="Radial ring displacement at contact.phi + 50 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[11]" valueReference="36" description="Radial ring displacement at contact.phi + 50 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[12]" valueReference="36" description="Radial ring displacement at contact.phi + 55 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[12]" valueReference="37" description="Radial ring displacement at contact.phi + 55 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[13]" valueReference="37" description="Radial ring displacement at contact.phi + 60 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[13]" valueReference="38" description="Radial ring displacement at contact.phi + 60 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[14]" valueReference="38" description="Radial ring displacement at contact.phi + 65 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[14]" valueReference="39" description="Radial ring displacement at contact.phi + 65 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[15]" valueReference="39" description="Radial ring displacement at contact.phi + 70 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[15]" valueReference="40" description="Radial ring displacement at contact.phi + 70 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[16]" valueReference="40" description="Radial ring displacement at contact.phi + 75 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[16]" valueReference="41" description="Radial ring displacement at contact.phi + 75 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[17]" valueReference="41" description="Radial ring displacement at contact.phi + 80 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[17]" valueReference="42" description="Radial ring displacement at contact.phi + 80 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[18]" valueReference="42" description="Radial ring displacement at contact.phi + 85 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[18]" valueReference="43" description="Radial ring displacement at contact.phi + 85 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[19]" valueReference="43" description="Radial ring displacement at contact.phi + 90 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[19]" valueReference="44" description="Radial ring displacement at contact.phi + 90 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[20]" valueReference="44" description="Radial ring displacement at contact.phi + 95 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[20]" valueReference="45" description="Radial ring displacement at contact.phi + 95 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[21]" valueReference="45" description="Radial ring displacement at contact.phi + 100 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[21]" valueReference="46" description="Radial ring displacement at contact.phi + 100 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[22]" valueReference="46" description="Radial ring displacement at contact.phi + 105 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[22]" valueReference="47" description="Radial ring displacement at contact.phi + 105 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[23]" valueReference="47" description="Radial ring displacement at contact.phi + 110 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[23]" valueReference="48" description="Radial ring displacement at contact.phi + 110 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[24]" valueReference="48" description="Radial ring displacement at contact.phi + 115 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[24]" valueReference="49" description="Radial ring displacement at contact.phi + 115 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[25]" valueReference="49" description="Radial ring displacement at contact.phi + 120 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[25]" valueReference="50" description="Radial ring displacement at contact.phi + 120 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[26]" valueReference="50" description="Radial ring displacement at contact.phi + 125 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[26]" valueReference="51" description="Radial ring displacement at contact.phi + 125 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[27]" valueReference="51" description="Radial ring displacement at contact.phi + 130 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[27]" valueReference="52" description="Radial ring displacement at contact.phi + 130 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[28]" valueReference="52" description="Radial ring displacement at contact.phi + 135 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[28]" valueReference="53" description="Radial ring displacement at contact.phi + 135 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[29]" valueReference="53" description="Radial ring displacement at contact.phi + 140 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[29]" valueReference="54" description="Radial ring displacement at contact.phi + 140 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[30]" valueReference="54" description="Radial ring displacement at contact.phi + 145 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[30]" valueReference="55" description="Radial ring displacement at contact.phi + 145 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[31]" valueReference="55" description="Radial ring displacement at contact.phi + 150 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[31]" valueReference="56" description="Radial ring displacement at contact.phi + 150 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[32]" valueReference="56" description="Radial ring displacement at contact.phi + 155 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[32]" valueReference="57" description="Radial ring displacement at contact.phi + 155 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[33]" valueReference="57" description="Radial ring displacement at contact.phi + 160 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[33]" valueReference="58" description="Radial ring displacement at contact.phi + 160 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[34]" valueReference="58" description="Radial ring displacement at contact.phi + 165 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[34]" valueReference="59" description="Radial ring displacement at contact.phi + 165 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[35]" valueReference="59" description="Radial ring displacement at contact.phi + 170 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[35]" valueReference="60" description="Radial ring displacement at contact.phi + 170 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[36]" valueReference="60" description="Radial ring displacement at contact.phi + 175 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[36]" valueReference="61" description="Radial ring displacement at contact.phi + 175 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[37]" valueReference="61" description="Radial ring displacement at contact.phi + 180 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[37]" valueReference="62" description="Radial ring displacement at contact.phi + 180 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[38]" valueReference="62" description="Radial ring displacement at contact.phi + 185 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[38]" valueReference="63" description="Radial ring displacement at contact.phi + 185 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[39]" valueReference="63" description="Radial ring displacement at contact.phi + 190 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[39]" valueReference="64" description="Radial ring displacement at contact.phi + 190 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[40]" valueReference="64" description="Radial ring displacement at contact.phi + 195 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[40]" valueReference="65" description="Radial ring displacement at contact.phi + 195 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[41]" valueReference="65" description="Radial ring displacement at contact.phi + 200 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[41]" valueReference="66" description="Radial ring displacement at contact.phi + 200 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[42]" valueReference="66" description="Radial ring displacement at contact.phi + 205 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[42]" valueReference="67" description="Radial ring displacement at contact.phi + 205 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[43]" valueReference="67" description="Radial ring displacement at contact.phi + 210 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[43]" valueReference="68" description="Radial ring displacement at contact.phi + 210 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[44]" valueReference="68" description="Radial ring displacement at contact.phi + 215 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[44]" valueReference="69" description="Radial ring displacement at contact.phi + 215 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[45]" valueReference="69" description="Radial ring displacement at contact.phi + 220 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[45]" valueReference="70" description="Radial ring displacement at contact.phi + 220 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[46]" valueReference="70" description="Radial ring displacement at contact.phi + 225 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[46]" valueReference="71" description="Radial ring displacement at contact.phi + 225 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[47]" valueReference="71" description="Radial ring displacement at contact.phi + 230 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[47]" valueReference="72" description="Radial ring displacement at contact.phi + 230 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[48]" valueReference="72" description="Radial ring displacement at contact.phi + 235 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[48]" valueReference="73" description="Radial ring displacement at contact.phi + 235 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[49]" valueReference="73" description="Radial ring displacement at contact.phi + 240 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[49]" valueReference="74" description="Radial ring displacement at contact.phi + 240 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[50]" valueReference="74" description="Radial ring displacement at contact.phi + 245 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[50]" valueReference="75" description="Radial ring displacement at contact.phi + 245 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[51]" valueReference="75" description="Radial ring displacement at contact.phi + 250 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[51]" valueReference="76" description="Radial ring displacement at contact.phi + 250 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[52]" valueReference="76" description="Radial ring displacement at contact.phi + 255 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[52]" valueReference="77" description="Radial ring displacement at contact.phi + 255 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[53]" valueReference="77" description="Radial ring displacement at contact.phi + 260 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[53]" valueReference="78" description="Radial ring displacement at contact.phi + 260 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[54]" valueReference="78" description="Radial ring displacement at contact.phi + 265 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[54]" valueReference="79" description="Radial ring displacement at contact.phi + 265 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[55]" valueReference="79" description="Radial ring displacement at contact.phi + 270 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[55]" valueReference="80" description="Radial ring displacement at contact.phi + 270 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[56]" valueReference="80" description="Radial ring displacement at contact.phi + 275 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[56]" valueReference="81" description="Radial ring displacement at contact.phi + 275 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[57]" valueReference="81" description="Radial ring displacement at contact.phi + 280 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[57]" valueReference="82" description="Radial ring displacement at contact.phi + 280 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[58]" valueReference="82" description="Radial ring displacement at contact.phi + 285 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[58]" valueReference="83" description="Radial ring displacement at contact.phi + 285 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[59]" valueReference="83" description="Radial ring displacement at contact.phi + 290 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[59]" valueReference="84" description="Radial ring displacement at contact.phi + 290 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[60]" valueReference="84" description="Radial ring displacement at contact.phi + 295 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[60]" valueReference="85" description="Radial ring displacement at contact.phi + 295 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[61]" valueReference="85" description="Radial ring displacement at contact.phi + 300 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[61]" valueReference="86" description="Radial ring displacement at contact.phi + 300 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[62]" valueReference="86" description="Radial ring displacement at contact.phi + 305 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[62]" valueReference="87" description="Radial ring displacement at contact.phi + 305 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[63]" valueReference="87" description="Radial ring displacement at contact.phi + 310 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[63]" valueReference="88" description="Radial ring displacement at contact.phi + 310 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[64]" valueReference="88" description="Radial ring displacement at contact.phi + 315 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[64]" valueReference="89" description="Radial ring displacement at contact.phi + 315 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[65]" valueReference="89" description="Radial ring displacement at contact.phi + 320 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[65]" valueReference="90" description="Radial ring displacement at contact.phi + 320 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[66]" valueReference="90" description="Radial ring displacement at contact.phi + 325 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[66]" valueReference="91" description="Radial ring displacement at contact.phi + 325 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[67]" valueReference="91" description="Radial ring displacement at contact.phi + 330 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[67]" valueReference="92" description="Radial ring displacement at contact.phi + 330 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[68]" valueReference="92" description="Radial ring displacement at contact.phi + 335 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[68]" valueReference="93" description="Radial ring displacement at contact.phi + 335 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[69]" valueReference="93" description="Radial ring displacement at contact.phi + 340 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[69]" valueReference="94" description="Radial ring displacement at contact.phi + 340 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[70]" valueReference="94" description="Radial ring displacement at contact.phi + 345 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[70]" valueReference="95" description="Radial ring displacement at contact.phi + 345 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[71]" valueReference="95" description="Radial ring displacement at contact.phi + 350 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[71]" valueReference="96" description="Radial ring displacement at contact.phi + 350 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[72]" valueReference="96" description="Radial ring displacement at contact.phi + 355 deg" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[72]" valueReference="97" description="Radial ring displacement at contact.phi + 355 deg" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_critical" valueReference="97" description="Critical speed of Eq. 39; above it the damped response grows" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="omega_critical" valueReference="98" description="Critical speed of Eq. 39; above it the damped response grows" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
@@ -425,9 +427,9 @@
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -506,6 +508,7 @@
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

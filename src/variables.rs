@@ -1,51 +1,12 @@
 //! The one variable table of the FMU. `modelDescription.xml`, the README's variable table and the
 //! get/set dispatch of the FMI layer are all generated from [`variables`]. The value reference of
-//! a variable is its index in the table.
+//! a variable is its index in the table. The generic parts (types, builder, writer) are in fmu-kit.
+
+use fmu_kit::TableBuilder;
+pub use fmu_kit::{Causality, Kind, Unit, Variability};
 
 /// Number of points of the radial profile `ring.w[k]`.
 pub const PROFILE_POINTS: usize = 72;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-}
-
-impl Causality {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Continuous,
-}
-
-impl Variability {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-/// The FMI type of a variable, with its start value where it has one.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Kind {
-    Real { unit: &'static str, start: Option<f64> },
-    Integer { start: i32, min: i32, max: i32 },
-    Boolean { start: bool },
-}
 
 /// What a variable is bound to in the model. The FMI layer dispatches on this.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -63,6 +24,7 @@ pub enum Binding {
     Modes,
     Propagator,
     ContactAngle,
+    Gravity,
     InitEquilibrium,
     Omega,
     ContactFz,
@@ -80,27 +42,10 @@ pub enum Binding {
     OmegaCritical,
 }
 
-#[derive(Clone, Debug, PartialEq)]
-pub struct Variable {
-    pub name: String,
-    pub value_reference: u32,
-    pub causality: Causality,
-    pub variability: Variability,
-    pub kind: Kind,
-    pub description: String,
-    pub binding: Binding,
-}
+/// A variable of the tire's table.
+pub type Variable = fmu_kit::Variable<Binding>;
 
-/// A unit of the table with its SI base-unit exponents (kg, m, s, rad).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Unit {
-    pub name: &'static str,
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub rad: i32,
-}
-
+/// The units of the table.
 pub const UNITS: &[Unit] = &[
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
     Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
@@ -118,7 +63,7 @@ pub const UNITS: &[Unit] = &[
 ];
 
 /// Log categories of the FMU: name and description.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
     ("logEvents", "Lifecycle: instantiation, initialization, reset, termination"),
     ("logStatusWarning", "Warnings, such as omega above the critical speed"),
     ("logStatusError", "Errors: refused calls, bad input, corrupted states"),
@@ -128,17 +73,6 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 pub const PROPAGATOR_PERTURBATION: i32 = 1;
 /// Value of the `propagator` parameter for the exact solution.
 pub const PROPAGATOR_EXACT: i32 = 2;
-
-fn real(
-    name: &str,
-    causality: Causality,
-    unit: &'static str,
-    start: Option<f64>,
-    binding: Binding,
-    description: &str,
-) -> (String, Causality, Kind, Binding, String) {
-    (name.to_owned(), causality, Kind::Real { unit, start }, binding, description.to_owned())
-}
 
 /// The variable table, in value-reference order.
 pub fn variables() -> Vec<Variable> {
@@ -155,144 +89,62 @@ pub fn variables_with_parameters(d: &crate::physics::TireParameters) -> Vec<Vari
         crate::physics::Damping::ModalRatio(z) => z,
         crate::physics::Damping::Distributed { .. } => 0.0,
     };
-    let mut out: Vec<Variable> = Vec::new();
-    let mut push = |(name, causality, kind, binding, description): (String, Causality, Kind, Binding, String)| {
-        let variability = match causality {
-            Parameter | CalculatedParameter => Variability::Fixed,
-            Input | Output => Variability::Continuous,
-        };
-        let value_reference = out.len() as u32;
-        out.push(Variable { name, value_reference, causality, variability, kind, description, binding });
-    };
-    for row in [
-        real("ring.r", Parameter, "m", Some(d.radius), B::Radius, "Mean ring radius r"),
-        real("ring.b", Parameter, "m", Some(d.width), B::Width, "Ring (belt) width b"),
-        real(
-            "ring.h",
-            Parameter,
-            "m",
-            Some(d.thickness),
-            B::Thickness,
-            "Ring thickness h (not used by the inextensible ring)",
-        ),
-        real("ring.A", Parameter, "m2", Some(d.area), B::Area, "Ring cross-section area A"),
-        real("ring.rho", Parameter, "kg/m3", Some(d.density), B::Density, "Ring density rho"),
-        real("ring.EI", Parameter, "N.m2", Some(d.bending_stiffness), B::BendingStiffness, "Ring bending stiffness EI"),
-        real("p0", Parameter, "Pa", Some(d.pressure), B::Pressure, "Inflation pressure p0"),
-        real(
-            "sidewall.kw",
-            Parameter,
-            "N/m2",
-            Some(d.radial_stiffness),
-            B::RadialStiffness,
-            "Radial sidewall stiffness k_w",
-        ),
-        real(
-            "sidewall.kv",
-            Parameter,
-            "N/m2",
-            Some(d.tangential_stiffness),
-            B::TangentialStiffness,
-            "Tangential sidewall stiffness k_v",
-        ),
-        real(
-            "damping.zeta",
-            Parameter,
-            "1",
-            Some(zeta),
-            B::DampingRatio,
-            "Modal damping ratio of every mode, in [0, 1)",
-        ),
-    ] {
-        push(row);
-    }
-    push((
-        "modes".into(),
-        Parameter,
-        Kind::Integer { start: d.modes as i32, min: 1, max: crate::physics::MAX_MODES as i32 },
-        B::Modes,
-        "Number of flexible modes N (n = 1..N, plus the torsional mode n = 0)".into(),
-    ));
-    push((
-        "propagator".into(),
-        Parameter,
-        Kind::Integer { start: PROPAGATOR_PERTURBATION, min: 1, max: 2 },
-        B::Propagator,
-        "1 = perturbation solution of Eq. 32 (default), 2 = exact damped solution".into(),
-    ));
-    push(real(
-        "contact.phi",
-        Parameter,
-        "rad",
-        Some(d.contact_angle),
-        B::ContactAngle,
-        "Fixed-frame angle of the contact point from the downward vertical, positive toward the front",
-    ));
-    push((
-        "init.equilibrium".into(),
-        Parameter,
-        Kind::Boolean { start: false },
-        B::InitEquilibrium,
-        "Start in the steady state under the start inputs instead of at rest".into(),
-    ));
-    push(real("omega", Input, "rad/s", Some(paper.omega), B::Omega, "Wheel spin, positive = rolling forward"));
-    push(real(
-        "contact.Fz",
-        Input,
-        "N",
-        Some(paper.contact_fz),
-        B::ContactFz,
-        "Radial contact force at contact.phi, positive when the road pushes the tread toward the hub",
-    ));
-    push(real(
-        "contact.Fx",
-        Input,
-        "N",
-        Some(paper.contact_fx),
-        B::ContactFx,
-        "Tangential contact force at contact.phi along the ring's tangent, positive forward (+x at contact.phi = 0)",
-    ));
-    push(real("hub.ax", Input, "m/s2", Some(paper.hub_ax), B::HubAx, "Hub acceleration, x forward (ISO 8855)"));
-    push(real("hub.az", Input, "m/s2", Some(paper.hub_az), B::HubAz, "Hub acceleration, z up (ISO 8855)"));
-    push(real("axle.Fx", Output, "N", None, B::AxleFx, "Force of the tire on the hub, x forward (ISO 8855)"));
-    push(real("axle.Fz", Output, "N", None, B::AxleFz, "Force of the tire on the hub, z up (ISO 8855)"));
-    push(real("axle.My", Output, "N.m", None, B::AxleMy, "Moment of the tire on the hub about y (ISO 8855)"));
-    push(real(
-        "contact.w",
-        Output,
-        "m",
-        None,
-        B::ContactW,
-        "Radial ring displacement at the contact point, positive outward (negative under load)",
-    ));
-    push(real(
-        "contact.v",
-        Output,
-        "m",
-        None,
-        B::ContactV,
-        "Tangential ring displacement at the contact point, positive in the direction of contact.Fx",
-    ));
-    push(real("contact.dw", Output, "m/s", None, B::ContactDw, "Rate of contact.w"));
+    let real = |unit, start| Kind::Real { unit, start };
+    let mut t = TableBuilder::new();
+    t.push("ring.r", Parameter, real("m", Some(d.radius)), B::Radius, "Mean ring radius r");
+    t.push("ring.b", Parameter, real("m", Some(d.width)), B::Width, "Ring (belt) width b");
+    let h = "Ring thickness h (not used by the inextensible ring)";
+    t.push("ring.h", Parameter, real("m", Some(d.thickness)), B::Thickness, h);
+    t.push("ring.A", Parameter, real("m2", Some(d.area)), B::Area, "Ring cross-section area A");
+    t.push("ring.rho", Parameter, real("kg/m3", Some(d.density)), B::Density, "Ring density rho");
+    let ei = real("N.m2", Some(d.bending_stiffness));
+    t.push("ring.EI", Parameter, ei, B::BendingStiffness, "Ring bending stiffness EI");
+    t.push("p0", Parameter, real("Pa", Some(d.pressure)), B::Pressure, "Inflation pressure p0");
+    let kw = real("N/m2", Some(d.radial_stiffness));
+    t.push("sidewall.kw", Parameter, kw, B::RadialStiffness, "Radial sidewall stiffness k_w");
+    let kv = real("N/m2", Some(d.tangential_stiffness));
+    t.push("sidewall.kv", Parameter, kv, B::TangentialStiffness, "Tangential sidewall stiffness k_v");
+    let zeta_text = "Modal damping ratio of every mode, in [0, 1)";
+    t.push("damping.zeta", Parameter, real("1", Some(zeta)), B::DampingRatio, zeta_text);
+    let modes = Kind::Integer { start: d.modes as i32, min: 1, max: crate::physics::MAX_MODES as i32 };
+    let modes_text = "Number of flexible modes N (n = 1..N, plus the torsional mode n = 0)";
+    t.push("modes", Parameter, modes, B::Modes, modes_text);
+    let propagator = Kind::Integer { start: PROPAGATOR_PERTURBATION, min: 1, max: 2 };
+    let propagator_text = "1 = perturbation solution of Eq. 32 (default), 2 = exact damped solution";
+    t.push("propagator", Parameter, propagator, B::Propagator, propagator_text);
+    let phi_text = "Fixed-frame angle of the contact point from the downward vertical, positive toward the front";
+    t.push("contact.phi", Parameter, real("rad", Some(d.contact_angle)), B::ContactAngle, phi_text);
+    let gravity_text = "Gravitational acceleration acting on the ring, downward (-z ISO); 0 in the paper's cases";
+    t.push("gravity", Parameter, real("m/s2", Some(0.0)), B::Gravity, gravity_text);
+    let equilibrium_text = "Start in the steady state under the start inputs instead of at rest";
+    t.push("init.equilibrium", Parameter, Kind::Boolean { start: false }, B::InitEquilibrium, equilibrium_text);
+    let omega_text = "Wheel spin, positive = rolling forward";
+    t.push("omega", Input, real("rad/s", Some(paper.omega)), B::Omega, omega_text);
+    let fz_text = "Radial contact force at contact.phi, positive when the road pushes the tread toward the hub";
+    t.push("contact.Fz", Input, real("N", Some(paper.contact_fz)), B::ContactFz, fz_text);
+    let fx_text = "Tangential contact force at contact.phi along the ring's tangent, positive forward \
+                   (+x at contact.phi = 0)";
+    t.push("contact.Fx", Input, real("N", Some(paper.contact_fx)), B::ContactFx, fx_text);
+    let ax_text = "Hub acceleration, x forward (ISO 8855)";
+    t.push("hub.ax", Input, real("m/s2", Some(paper.hub_ax)), B::HubAx, ax_text);
+    t.push("hub.az", Input, real("m/s2", Some(paper.hub_az)), B::HubAz, "Hub acceleration, z up (ISO 8855)");
+    // Outputs are functions of the state alone (inputs act through the next step): no dependencies.
+    let output = |unit| real(unit, None);
+    t.push("axle.Fx", Output, output("N"), B::AxleFx, "Force of the tire on the hub, x forward (ISO 8855)");
+    t.push("axle.Fz", Output, output("N"), B::AxleFz, "Force of the tire on the hub, z up (ISO 8855)");
+    t.push("axle.My", Output, output("N.m"), B::AxleMy, "Moment of the tire on the hub about y (ISO 8855)");
+    let w_text = "Radial ring displacement at the contact point, positive outward (negative under load)";
+    t.push("contact.w", Output, output("m"), B::ContactW, w_text);
+    let v_text = "Tangential ring displacement at the contact point, positive in the direction of contact.Fx";
+    t.push("contact.v", Output, output("m"), B::ContactV, v_text);
+    t.push("contact.dw", Output, output("m/s"), B::ContactDw, "Rate of contact.w");
     for k in 0..PROFILE_POINTS {
-        push(real(
-            &format!("ring.w[{}]", k + 1),
-            Output,
-            "m",
-            None,
-            B::RingW(k),
-            &format!("Radial ring displacement at contact.phi + {} deg", k * 360 / PROFILE_POINTS),
-        ));
+        let text = format!("Radial ring displacement at contact.phi + {} deg", k * 360 / PROFILE_POINTS);
+        t.push(format!("ring.w[{}]", k + 1), Output, output("m"), B::RingW(k), text);
     }
-    push(real(
-        "omega_critical",
-        CalculatedParameter,
-        "rad/s",
-        None,
-        B::OmegaCritical,
-        "Critical speed of Eq. 39; above it the damped response grows",
-    ));
-    out
+    let critical_text = "Critical speed of Eq. 39; above it the damped response grows";
+    t.push("omega_critical", CalculatedParameter, output("rad/s"), B::OmegaCritical, critical_text);
+    t.build()
 }
 
 #[cfg(test)]

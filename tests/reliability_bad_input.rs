@@ -103,7 +103,7 @@ impl Func {
 
     /// The states in which the FMI 2.0 standard allows the call for co-simulation (the table of
     /// Sec. 4.2.4; the same masks as modelica/Reference-FMUs src/fmi2Functions.c), restricted to
-    /// the states this FMU has. Written out here independently of src/fmi/instance.rs.
+    /// the states this FMU has. Written out here independently of fmu-kit/src/state.rs.
     fn allowed_by_the_standard(self, state: State) -> bool {
         use State as S;
         let all = true;

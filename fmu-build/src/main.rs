@@ -1,12 +1,21 @@
-//! Builds `target/fmu/ref_tire.fmu` and writes the committed generated files.
+//! Builds the workspace's FMUs and writes their committed generated files.
 //!
-//! - `cargo run --release -p fmu-build`: build the release cdylib, pack the FMU, print its path last.
-//! - `cargo run -p fmu-build -- --write-generated`: rewrite `modelDescription/modelDescription.xml` and
-//!   the README's variable table, then exit.
-//! - `cargo run --release -p fmu-build -- --params params/X.json`: an FMU whose parameter start values
-//!   come from the parameter file, written to `target/fmu/X/ref_tire.fmu`. It carries the file as
-//!   `resources/params.json`; its GUID is derived from it (`model_description::for_tire`), and the same
-//!   binary accepts it at fmi2Instantiate (see `docs/parameter-files.md`).
+//! - `cargo run --release -p fmu-build`: build the release cdylib of the tire, pack
+//!   `target/fmu/ref_tire.fmu`, print its path last. `-- --model <NAME>` packs another model of
+//!   [`MODELS`] instead (`target/fmu/<modelIdentifier>.fmu`).
+//! - `cargo run -p fmu-build -- --write-generated`: rewrite every model's
+//!   `modelDescription/modelDescription.xml` and the variable table of its README (or only those of
+//!   `--model`), then exit.
+//! - `cargo run --release -p fmu-build -- --params params/X.json`: a tire FMU whose parameter start
+//!   values come from the parameter file, written to `target/fmu/X/ref_tire.fmu`. It carries the file
+//!   as `resources/params.json`; its GUID is derived from it (`model_description::for_tire`), and the
+//!   same binary accepts it at fmi2Instantiate (see `docs/parameter-files.md`).
+//!
+//! Adding a model (for example the quarter car): its crate implements `fmu_kit::FmuModel` and
+//! invokes `fmu_kit::export_fmi2!` in its cdylib; fmu-build needs only its description and table,
+//! from a source file of the model that uses nothing but fmu-kit (see [`MODELS`]). fmu-build must
+//! not link the model's library: that would put a second set of fmi2 symbols into this binary,
+//! next to the tire's.
 
 use std::fs;
 use std::io::{Cursor, Write};
@@ -14,28 +23,95 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 use clap::Parser;
+use clap::builder::PossibleValuesParser;
+use fmu_kit::description::readme_with_variable_table;
+use fmu_kit::{Generated, ModelInfo, TableError};
 use quick_xml::Writer;
 use quick_xml::events::{BytesText, Event};
 use ref_tire::fmi::resources::PARAMS_FILE;
-use ref_tire::model_description::{self, MODEL_IDENTIFIER, MODEL_NAME};
+use ref_tire::model_description;
 use ref_tire::params_file::ParameterFile;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// Build the RefTire FMU (FMI 2.0 co-simulation).
+/// A model fmu-build packs: what differs from one FMU to another.
+struct Model {
+    /// The `--model` value.
+    name: &'static str,
+    /// The cargo package of its cdylib, `lib<modelIdentifier>.so`.
+    package: &'static str,
+    /// The folder, from the workspace root (empty: the root), of its committed `modelDescription/`
+    /// and `README.md`.
+    folder: &'static str,
+    info: ModelInfo<'static>,
+    /// Its generated files, from its description and its table.
+    generated: fn() -> std::result::Result<Generated, TableError>,
+    /// The paragraphs of `documentation/index.html` (the GUID and version follow).
+    documentation: &'static [&'static str],
+}
+
+/// The models, the tire first (the default).
+const MODELS: &[Model] = &[
+    Model {
+        name: "ref-tire",
+        package: "ref-tire",
+        folder: "",
+        info: model_description::INFO,
+        generated: || Ok(model_description::generated().clone()),
+        documentation: &[
+            "The ring-on-elastic-foundation (REF) tire model of Wei, Nasdala and Rothert, \
+             J. Sound Vib. 320 (2009) 145-162, as an FMI 2.0 co-simulation FMU.",
+            "Inputs: wheel spin omega, the contact forces contact.Fz and contact.Fx, and the hub \
+             accelerations hub.ax and hub.az. Outputs: the axle forces and moment, the contact \
+             deformation and the radial ring profile ring.w[1..72]. See modelDescription.xml for \
+             every variable with its unit and description.",
+            "The README.md of the ref-tire source repository documents the model, its variable \
+             table and how to build this FMU (cargo run --release -p fmu-build).",
+        ],
+    },
+    // The quarter car. Its crate keeps its `fmu_kit::ModelInfo` (INFO), its table
+    // (`variables()`) and its binding enum in `quarter-car/src/description.rs`, a file that uses
+    // only fmu_kit and std and that fmu-build compiles in with
+    //
+    //     #[path = "../../quarter-car/src/description.rs"]
+    //     #[allow(dead_code)]
+    //     mod quarter_car;
+    //
+    // and the entry:
+    //
+    // Model {
+    //     name: "quarter-car",
+    //     package: "quarter-car",
+    //     folder: "quarter-car",
+    //     info: quarter_car::INFO,
+    //     generated: || Generated::of(&quarter_car::INFO, &quarter_car::variables()),
+    //     documentation: &["The quarter-car suspension model ..., as an FMI 2.0 co-simulation FMU."],
+    // },
+];
+
+fn model_names() -> impl Iterator<Item = &'static str> {
+    MODELS.iter().map(|m| m.name)
+}
+
+/// Build an FMU of this workspace (FMI 2.0 co-simulation).
 #[derive(Parser, Debug)]
 #[command(version, about)]
 struct Cli {
+    /// The model to pack [default: ref-tire]; with --write-generated, the only one to write.
+    #[arg(long, value_name = "NAME", value_parser = PossibleValuesParser::new(model_names()))]
+    model: Option<String>,
     /// Rewrite modelDescription/modelDescription.xml and the README's variable table, then exit.
     #[arg(long)]
     write_generated: bool,
     /// Pack the existing release library instead of running `cargo build --release` first.
     #[arg(long)]
     no_build: bool,
-    /// Take the parameter start values from this parameter file (JSON, see docs/parameter-files.md).
+    /// The tire only: take the parameter start values from this parameter file (JSON, see
+    /// docs/parameter-files.md).
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
-    /// Where to write the FMU [default: target/fmu/ref_tire.fmu, or target/fmu/<params stem>/ref_tire.fmu].
+    /// Where to write the FMU [default: target/fmu/<modelIdentifier>.fmu, or
+    /// target/fmu/<params stem>/ref_tire.fmu].
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
 }
@@ -44,8 +120,12 @@ type Result<T> = std::result::Result<T, String>;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result =
-        if cli.write_generated { write_generated() } else { build_fmu(!cli.no_build, cli.params.as_deref(), cli.out) };
+    let chosen = MODELS.iter().find(|m| Some(m.name) == cli.model.as_deref());
+    let result = if cli.write_generated {
+        chosen.map_or(MODELS, std::slice::from_ref).iter().try_for_each(write_generated)
+    } else {
+        build_fmu(chosen.unwrap_or(&MODELS[0]), !cli.no_build, cli.params.as_deref(), cli.out)
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
@@ -64,15 +144,24 @@ fn cargo() -> String {
     std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned())
 }
 
-fn write_generated() -> Result<()> {
-    let root = workspace_root();
-    let md = root.join("modelDescription").join("modelDescription.xml");
-    fs::create_dir_all(md.parent().unwrap_or(&root)).map_err(|e| format!("creating {}: {e}", md.display()))?;
-    write_if_changed(&md, &model_description::model_description_xml())?;
+/// `modelDescription.xml` of a model, committed in its folder.
+fn committed_model_description(root: &Path, model: &Model) -> PathBuf {
+    root.join(model.folder).join("modelDescription").join("modelDescription.xml")
+}
 
-    let readme = root.join("README.md");
-    let old = fs::read_to_string(&readme).map_err(|e| format!("reading {}: {e}", readme.display()))?;
-    write_if_changed(&readme, &model_description::readme_with_variable_table(&old))?;
+fn write_generated(model: &Model) -> Result<()> {
+    let root = workspace_root();
+    let generated = (model.generated)().map_err(|e| format!("{}: {e}", model.name))?;
+    let md = committed_model_description(&root, model);
+    fs::create_dir_all(md.parent().unwrap_or(&root)).map_err(|e| format!("creating {}: {e}", md.display()))?;
+    write_if_changed(&md, &generated.xml)?;
+
+    let readme = root.join(model.folder).join("README.md");
+    let old = match fs::read_to_string(&readme) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        other => other.map_err(|e| format!("reading {}: {e}", readme.display()))?,
+    };
+    write_if_changed(&readme, &readme_with_variable_table(&old, &generated.readme_table, model.info.table_source))?;
     Ok(())
 }
 
@@ -87,8 +176,7 @@ fn write_if_changed(path: &Path, text: &str) -> Result<()> {
 }
 
 /// Platform folder and file name of the binary inside the FMU, and cargo's name for it.
-fn platform() -> Result<(&'static str, String, String)> {
-    let id = MODEL_IDENTIFIER;
+fn platform(id: &str) -> Result<(&'static str, String, String)> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86_64") => Ok(("linux64", format!("{id}.so"), format!("lib{id}.so"))),
         ("windows", "x86_64") => Ok(("win64", format!("{id}.dll"), format!("{id}.dll"))),
@@ -116,17 +204,17 @@ fn target_dir(root: &Path) -> Result<PathBuf> {
         .ok_or_else(|| "`cargo metadata` reported no target_directory".to_owned())
 }
 
-/// `cargo build --release -p ref-tire --lib`, with `-p fmu-build` added so that features resolve as in
-/// `cargo run --release -p fmu-build` and the two builds do not invalidate each other.
-fn build_library(root: &Path) -> Result<()> {
-    eprintln!("fmu-build: cargo build --release -p ref-tire -p fmu-build --lib");
+/// `cargo build --release -p <package> --lib`, with `-p fmu-build` added so that features resolve as
+/// in `cargo run --release -p fmu-build` and the two builds do not invalidate each other.
+fn build_library(root: &Path, package: &str) -> Result<()> {
+    eprintln!("fmu-build: cargo build --release -p {package} -p fmu-build --lib");
     let status = Command::new(cargo())
-        .args(["build", "--release", "-p", "ref-tire", "-p", "fmu-build", "--lib", "--manifest-path"])
+        .args(["build", "--release", "-p", package, "-p", "fmu-build", "--lib", "--manifest-path"])
         .arg(root.join("Cargo.toml"))
         .status()
         .map_err(|e| format!("running `{} build`: {e}", cargo()))?;
     if !status.success() {
-        return Err(format!("`cargo build --release -p ref-tire --lib` failed ({status}); see the errors above"));
+        return Err(format!("`cargo build --release -p {package} --lib` failed ({status}); see the errors above"));
     }
     Ok(())
 }
@@ -141,11 +229,13 @@ struct Flavour {
     folder: Option<String>,
 }
 
-fn flavour(params: Option<&Path>) -> Result<Flavour> {
+fn flavour(model: &Model, generated: &Generated, params: Option<&Path>) -> Result<Flavour> {
     let Some(path) = params else {
-        let (xml, guid) = (model_description::model_description_xml(), model_description::guid().to_owned());
-        return Ok(Flavour { xml, guid, tire: None, folder: None });
+        return Ok(Flavour { xml: generated.xml.clone(), guid: generated.guid.clone(), tire: None, folder: None });
     };
+    if model.package != "ref-tire" {
+        return Err(format!("--params is a tire parameter file; the model {} takes none", model.name));
+    }
     let file = ParameterFile::read(path)?;
     let (xml, guid) = model_description::for_tire(&file.name, &file.parameters).map_err(|e| e.to_string())?;
     let json = file.to_json().map_err(|e| format!("{}: {e}", path.display()))?;
@@ -156,21 +246,24 @@ fn flavour(params: Option<&Path>) -> Result<Flavour> {
     Ok(Flavour { xml, guid, tire: Some((json, file.name)), folder: Some(folder) })
 }
 
-fn build_fmu(build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result<()> {
+fn build_fmu(model: &Model, build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result<()> {
     let root = workspace_root();
-    let flavour = flavour(params)?;
-    let (platform, binary_name, cargo_name) = platform()?;
+    let generated = (model.generated)().map_err(|e| format!("{}: {e}", model.name))?;
+    let flavour = flavour(model, &generated, params)?;
+    let id = model.info.model_identifier;
+    let (platform, binary_name, cargo_name) = platform(id)?;
     if build {
-        build_library(&root)?;
+        build_library(&root, model.package)?;
     }
     let target = target_dir(&root)?;
     let library = target.join("release").join(&cargo_name);
     let binary = fs::read(&library).map_err(|e| {
-        format!("reading {} ({e}); build it with `cargo build --release -p ref-tire --lib`", library.display())
+        let package = model.package;
+        format!("reading {} ({e}); build it with `cargo build --release -p {package} --lib`", library.display())
     })?;
 
-    let committed = root.join("modelDescription").join("modelDescription.xml");
-    if fs::read_to_string(&committed).ok().as_deref() != Some(model_description::model_description_xml().as_str()) {
+    let committed = committed_model_description(&root, model);
+    if fs::read_to_string(&committed).ok().as_deref() != Some(generated.xml.as_str()) {
         eprintln!(
             "fmu-build: warning: {} is stale; run `cargo run -p fmu-build -- --write-generated`",
             committed.display()
@@ -178,7 +271,7 @@ fn build_fmu(build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result
     }
 
     let tire_name = flavour.tire.as_ref().map(|(_, name)| name.as_str());
-    let documentation = documentation_html(&flavour.guid, tire_name)?;
+    let documentation = documentation_html(model, &flavour.guid, tire_name)?;
     let mut files: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".to_owned(), flavour.xml.into_bytes(), 0o644),
         (format!("binaries/{platform}/{binary_name}"), binary, 0o755),
@@ -191,8 +284,8 @@ fn build_fmu(build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result
 
     let path = match (out, &flavour.folder) {
         (Some(path), _) => path,
-        (None, None) => target.join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu")),
-        (None, Some(folder)) => target.join("fmu").join(folder).join(format!("{MODEL_IDENTIFIER}.fmu")),
+        (None, None) => target.join("fmu").join(format!("{id}.fmu")),
+        (None, Some(folder)) => target.join("fmu").join(folder).join(format!("{id}.fmu")),
     };
     let out_dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     fs::create_dir_all(&out_dir).map_err(|e| format!("creating {}: {e}", out_dir.display()))?;
@@ -224,18 +317,19 @@ fn pack(files: &[(String, Vec<u8>, u32)]) -> Result<Vec<u8>> {
 }
 
 /// `documentation/index.html`: what the FMU is and where its documentation lives.
-fn documentation_html(guid: &str, tire: Option<&str>) -> Result<String> {
+fn documentation_html(model: &Model, guid: &str, tire: Option<&str>) -> Result<String> {
     let err = |e: std::io::Error| format!("writing documentation/index.html: {e}");
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::DocType(BytesText::from_escaped("html"))).map_err(err)?;
-    let title = format!("{MODEL_NAME} FMU");
-    let guid = format!("GUID {guid}, version {}.", env!("CARGO_PKG_VERSION"));
+    let title = format!("{} FMU", model.info.model_name);
+    let guid = format!("GUID {guid}, version {}.", model.info.version);
     let tire = tire.map(|name| {
         format!(
             "Parameter start values: the tire \"{name}\", from resources/{PARAMS_FILE} (a parameter file, see \
              docs/parameter-files.md of the source repository)."
         )
     });
+    let paragraphs = model.documentation.iter().copied().chain(tire.as_deref()).chain([guid.as_str()]);
     w.create_element("html")
         .with_attribute(("lang", "en"))
         .write_inner_content(|w| {
@@ -246,21 +340,7 @@ fn documentation_html(guid: &str, tire: Option<&str>) -> Result<String> {
             })?;
             w.create_element("body").write_inner_content(|w| {
                 w.create_element("h1").write_text_content(BytesText::new(&title))?;
-                for p in [
-                    "The ring-on-elastic-foundation (REF) tire model of Wei, Nasdala and Rothert, \
-                     J. Sound Vib. 320 (2009) 145-162, as an FMI 2.0 co-simulation FMU.",
-                    "Inputs: wheel spin omega, the contact forces contact.Fz and contact.Fx, and the hub \
-                     accelerations hub.ax and hub.az. Outputs: the axle forces and moment, the contact \
-                     deformation and the radial ring profile ring.w[1..72]. See modelDescription.xml for \
-                     every variable with its unit and description.",
-                    "The README.md of the ref-tire source repository documents the model, its variable \
-                     table and how to build this FMU (cargo run --release -p fmu-build).",
-                    tire.as_deref().unwrap_or_default(),
-                    guid.as_str(),
-                ] {
-                    if p.is_empty() {
-                        continue;
-                    }
+                for p in paragraphs {
                     w.create_element("p").write_text_content(BytesText::new(p))?;
                 }
                 Ok(())

@@ -1,9 +1,10 @@
-//! The FMI 2.0 co-simulation layer: a thin C boundary ([`exports`]) over one safe instance type.
+//! The FMI 2.0 co-simulation layer: the tire as an [`fmu_kit::FmuModel`] ([`TireModel`]), whose
+//! C functions fmu-kit defines in [`exports`].
 
 pub mod exports;
-mod instance;
-mod logger;
+mod model;
 pub mod resources;
 mod snapshot;
 
-pub use instance::FmiState;
+pub use fmu_kit::FmiState;
+pub use model::TireModel;

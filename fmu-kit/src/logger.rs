@@ -1,31 +1,20 @@
 //! A copy of the importer's logger callback, with loggingOn and the log categories.
 
-use crate::variables::LOG_CATEGORIES;
 use fmi_sys::fmi2::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error,
     fmi2Status_fmi2Fatal, fmi2Status_fmi2Warning,
 };
 use std::ffi::CString;
 
-/// A log category of [`LOG_CATEGORIES`], by index.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Category {
-    Events = 0,
-    Warning = 1,
-    Error = 2,
-}
+/// Log categories (name, description) of events, warnings and errors, in that order.
+pub type Categories = [(&'static str, &'static str); 3];
 
-impl Category {
-    fn name(self) -> &'static str {
-        LOG_CATEGORIES[self as usize].0
-    }
-
-    fn of_status(status: fmi2Status) -> Self {
-        match status {
-            s if s == fmi2Status_fmi2Error || s == fmi2Status_fmi2Fatal => Category::Error,
-            s if s == fmi2Status_fmi2Warning || s == fmi2Status_fmi2Discard => Category::Warning,
-            _ => Category::Events,
-        }
+/// Index in [`Categories`] of the category a status is logged in.
+fn category_of(status: fmi2Status) -> usize {
+    match status {
+        s if s == fmi2Status_fmi2Error || s == fmi2Status_fmi2Fatal => 2,
+        s if s == fmi2Status_fmi2Warning || s == fmi2Status_fmi2Discard => 1,
+        _ => 0,
     }
 }
 
@@ -34,7 +23,8 @@ pub struct Logger {
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
-    enabled: [bool; LOG_CATEGORIES.len()],
+    categories: Categories,
+    enabled: [bool; 3],
 }
 
 /// Text safe to pass through C: interior NULs would cut it, so they are replaced.
@@ -48,22 +38,18 @@ impl Logger {
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
         logging_on: bool,
+        categories: Categories,
     ) -> Self {
-        Self {
-            callback,
-            environment,
-            instance_name: c_text(instance_name),
-            logging_on,
-            enabled: [true; LOG_CATEGORIES.len()],
-        }
+        Self { callback, environment, instance_name: c_text(instance_name), logging_on, categories, enabled: [true; 3] }
     }
 
     /// fmi2SetDebugLogging. No categories: all follow `logging_on`. Categories with `logging_on`:
     /// only those are logged. Categories without it: those are switched off.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Result<(), String> {
-        let mut listed = [false; LOG_CATEGORIES.len()];
+        let mut listed = [false; 3];
         for name in categories {
-            let index = LOG_CATEGORIES
+            let index = self
+                .categories
                 .iter()
                 .position(|(c, _)| c == name)
                 .ok_or_else(|| format!("unknown log category \"{name}\""))?;
@@ -71,7 +57,7 @@ impl Logger {
         }
         if categories.is_empty() {
             self.logging_on = logging_on;
-            self.enabled = [true; LOG_CATEGORIES.len()];
+            self.enabled = [true; 3];
         } else if logging_on {
             self.logging_on = true;
             self.enabled = listed;
@@ -85,13 +71,13 @@ impl Logger {
 
     /// Errors are always reported; warnings and events only with loggingOn and their category on.
     pub fn log(&self, status: fmi2Status, message: &str) {
-        let category = Category::of_status(status);
-        let wanted = category == Category::Error || (self.logging_on && self.enabled[category as usize]);
+        let category = category_of(status);
+        let wanted = category == 2 || (self.logging_on && self.enabled[category]);
         let Some(callback) = self.callback else { return };
         if !wanted {
             return;
         }
-        let category_text = c_text(category.name());
+        let category_text = c_text(self.categories[category].0);
         let message_text = c_text(message);
         // SAFETY: the callback is the importer's fmi2CallbackLogger, given at fmi2Instantiate; every
         // string is a valid NUL-terminated CString that outlives the call, and the format is the

@@ -1,0 +1,420 @@
+//! The tire as an FMU model: parameters and inputs, the physics core's [`RefTire`], and the
+//! get/set dispatch from the variable table. fmu-kit has already checked what the table says
+//! (type, causality, state, finiteness, integer range); the checks here are the tire's own.
+
+use super::resources;
+use crate::model_description::INFO;
+use crate::physics::{
+    Damping, DynamicState, Inputs, Parameter, ParameterError, PropagatorKind, RefTire, TireError, TireParameters, modal,
+};
+use crate::variables::{Binding, Causality, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, Variable};
+use fmu_kit::{CallResult, FmiState, FmuModel, Logger, ModelInfo, OK, WARNING};
+use std::f64::consts::TAU;
+use std::sync::OnceLock;
+
+/// The variable table, built once per process (immutable).
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(crate::variables::variables)
+}
+
+/// One instance's tire: what an FMU state holds.
+#[derive(Clone, Debug)]
+pub struct TireModel {
+    /// The parameters fmi2Instantiate gave (those of the FMU's parameter file, see
+    /// [`resources`]); fmi2Reset returns to them.
+    pub(super) defaults: TireParameters,
+    pub(super) params: TireParameters,
+    pub(super) propagator: PropagatorKind,
+    pub(super) init_equilibrium: bool,
+    /// Gravitational acceleration [m/s^2], downward; the core feels it through hub.az.
+    pub(super) gravity: f64,
+    /// The inputs as set (hub.az without gravity; the core gets them from `core_inputs`).
+    pub(super) inputs: Inputs,
+    pub(super) input_rates: Inputs,
+    pub(super) start_time: f64,
+    pub(super) tire: Option<RefTire>,
+    pub(super) warned_supercritical: bool,
+}
+
+/// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
+pub type Settable = (TireParameters, PropagatorKind, bool, f64, Inputs, Inputs);
+
+impl TireModel {
+    /// A model just after fmi2Instantiate, with `params` as its parameters.
+    pub fn with_parameters(params: TireParameters) -> Self {
+        Self {
+            defaults: params,
+            params,
+            propagator: PropagatorKind::Perturbation,
+            init_equilibrium: false,
+            gravity: 0.0,
+            inputs: Inputs::paper_case(),
+            input_rates: Inputs::default(),
+            start_time: 0.0,
+            tire: None,
+            warned_supercritical: false,
+        }
+    }
+
+    /// The inputs the core gets. In the hub's frame the ring feels -m (a_hub + g z_up) (z up,
+    /// ISO 8855), so gravity adds to hub.az: with hub.az = 0 the ring sags toward the road and
+    /// pulls the hub down by its weight. Only the core sees the sum; hub.az reads back as set.
+    fn core_inputs(&self) -> Result<Inputs, String> {
+        let hub_az = self.inputs.hub_az + self.gravity;
+        if !hub_az.is_finite() {
+            return Err(format!("hub.az + gravity = {} + {}: {OVERFLOW}", self.inputs.hub_az, self.gravity));
+        }
+        Ok(Inputs { hub_az, ..self.inputs })
+    }
+
+    /// A tire built from the current parameters and inputs, started at rest or at equilibrium.
+    fn build_tire(&self) -> Result<RefTire, String> {
+        let mut tire = RefTire::new(self.params, self.propagator).map_err(|e| match e {
+            TireError::Parameter(p) => parameter_message(&p),
+            other => other.to_string(),
+        })?;
+        tire.set_inputs(self.core_inputs()?).map_err(|e| e.to_string())?;
+        tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
+        tire.set_time(self.start_time);
+        if self.init_equilibrium {
+            tire.set_at_equilibrium().map_err(|e| format!("init.equilibrium = true: {e}"))?;
+        }
+        Ok(tire)
+    }
+
+    fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        let Some(tire) = &self.tire else { return OK };
+        if self.warned_supercritical || !tire.is_supercritical() {
+            return OK;
+        }
+        self.warned_supercritical = true;
+        let critical = tire.critical_speed().unwrap_or(f64::INFINITY);
+        let damped = match self.params.damping {
+            Damping::ModalRatio(z) => z > 0.0,
+            Damping::Distributed { radial, tangential } => radial + tangential > 0.0,
+        };
+        let consequence = if damped {
+            "with damping the n = 1 response grows exponentially (Sec. 6.2); results are not physical"
+        } else {
+            "the undamped ring stays bounded, but any damping would make it grow"
+        };
+        let omega = self.inputs.omega;
+        log.log(WARNING, &format!("omega = {omega} rad/s exceeds omega_critical = {critical} rad/s: {consequence}"));
+        WARNING
+    }
+}
+
+/// The FMU variable that carries a physics parameter.
+fn variable_name(parameter: Parameter) -> &'static str {
+    let binding = match parameter {
+        Parameter::Radius => Binding::Radius,
+        Parameter::Width => Binding::Width,
+        Parameter::Thickness => Binding::Thickness,
+        Parameter::Area => Binding::Area,
+        Parameter::Density => Binding::Density,
+        Parameter::BendingStiffness => Binding::BendingStiffness,
+        Parameter::Pressure => Binding::Pressure,
+        Parameter::RadialStiffness => Binding::RadialStiffness,
+        Parameter::TangentialStiffness => Binding::TangentialStiffness,
+        Parameter::DampingRatio | Parameter::RadialDamping | Parameter::TangentialDamping => Binding::DampingRatio,
+        Parameter::Modes => Binding::Modes,
+        Parameter::ContactAngle => Binding::ContactAngle,
+    };
+    table().iter().find(|v| v.binding == binding).map_or("?", |v| v.name.as_str())
+}
+
+/// "ring.r = -1 is out of range: it must be finite and > 0; the value was not set".
+fn parameter_message(e: &ParameterError) -> String {
+    format!(
+        "{} = {} is out of range: it must be {}; the value was not set",
+        variable_name(e.parameter),
+        e.value,
+        e.allowed
+    )
+}
+
+const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input, or, above the critical \
+     speed with damping, a response that grows without bound); restore an earlier FMU state or reset";
+
+/// The first scalar output of the tire that is not finite, if any.
+fn non_finite_output(tire: &RefTire) -> Option<(&'static str, f64)> {
+    let a = tire.axle_load();
+    let c = tire.contact_deformation();
+    [
+        ("axle.Fx", a.fx),
+        ("axle.Fz", a.fz),
+        ("axle.My", a.my),
+        ("contact.w", c.w),
+        ("contact.v", c.v),
+        ("contact.dw", c.dw),
+    ]
+    .into_iter()
+    .find(|(_, v)| !v.is_finite())
+}
+
+/// Puts a tire back as it was before a refused step: time, inputs, and the modal state where the
+/// step changed it (`saved`). The core keeps its models consistent with the state itself.
+fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs), saved: Option<&DynamicState>) {
+    tire.set_time(time);
+    // All three were accepted by this tire before, so they are accepted again.
+    let _ = tire.set_inputs(inputs);
+    let _ = tire.set_input_rates(rates);
+    if let Some(state) = saved {
+        let _ = tire.set_dynamic_state(state);
+    }
+}
+
+/// The field of `inputs` (or of their rates) that an input variable is bound to.
+fn input_field(inputs: &mut Inputs, binding: Binding) -> Option<&mut f64> {
+    match binding {
+        Binding::Omega => Some(&mut inputs.omega),
+        Binding::ContactFz => Some(&mut inputs.contact_fz),
+        Binding::ContactFx => Some(&mut inputs.contact_fx),
+        Binding::HubAx => Some(&mut inputs.hub_ax),
+        Binding::HubAz => Some(&mut inputs.hub_az),
+        _ => None,
+    }
+}
+
+fn propagator_code(kind: PropagatorKind) -> i32 {
+    match kind {
+        PropagatorKind::Perturbation => PROPAGATOR_PERTURBATION,
+        PropagatorKind::Exact => PROPAGATOR_EXACT,
+    }
+}
+
+impl FmuModel for TireModel {
+    type Binding = Binding;
+    type Settable = Settable;
+    type Snapshot = super::snapshot::Payload;
+
+    const INFO: ModelInfo<'static> = INFO;
+
+    fn table() -> &'static [Variable] {
+        table()
+    }
+
+    fn instantiate(guid: &str, resource_location: Option<&str>, log: &Logger) -> Result<Self, String> {
+        let defaults = resources::defaults_for(Some(guid), resource_location)?;
+        match &defaults.source {
+            None => log.log(
+                OK,
+                &format!(
+                    "instantiated (resourceLocation = {}; no resources are needed)",
+                    resource_location.unwrap_or("none")
+                ),
+            ),
+            Some((path, tire)) => {
+                log.log(OK, &format!("instantiated with the parameters of the tire \"{tire}\" from {}", path.display()))
+            }
+        }
+        Ok(Self::with_parameters(defaults.parameters))
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>) -> Result<(), String> {
+        self.start_time = start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, log: &Logger) -> CallResult {
+        self.tire = Some(self.build_tire()?);
+        log.log(OK, "initialized");
+        Ok(self.warn_if_supercritical(log))
+    }
+
+    fn do_step(&mut self, communication_point: f64, step: f64, log: &Logger) -> CallResult {
+        let inputs = self.core_inputs()?;
+        let Some(tire) = self.tire.as_mut() else {
+            return Err("the model is not initialized".into());
+        };
+        // Above the critical speed with damping the response grows until the outputs overflow,
+        // before the state does: such a step is refused and undone, so the state is kept.
+        let saved = self.warned_supercritical.then(|| tire.dynamic_state());
+        let before = (tire.time(), *tire.inputs(), *tire.input_rates());
+        tire.set_inputs(inputs).map_err(|e| e.to_string())?;
+        tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
+        tire.set_time(communication_point);
+        let outcome = match tire.step(step) {
+            Err(e) => Err(format!("at t = {communication_point}: {e}")),
+            Ok(()) => match saved.as_ref().and_then(|_| non_finite_output(tire)) {
+                Some((name, value)) => {
+                    Err(format!("at t = {communication_point}: {name} = {value}: {OVERFLOW}; the step was not taken"))
+                }
+                None => Ok(()),
+            },
+        };
+        if let Err(message) = outcome {
+            undo_step(tire, before, saved.as_ref());
+            return Err(message);
+        }
+        // The inputs ramped over the step as in the core (without gravity); their rates apply to
+        // one step only.
+        self.inputs = self.inputs.advanced(&self.input_rates, step);
+        self.input_rates = Inputs::default();
+        Ok(self.warn_if_supercritical(log))
+    }
+
+    fn time(&self) -> f64 {
+        self.tire.as_ref().map_or(self.start_time, |t| t.time())
+    }
+
+    fn reset(&mut self) {
+        *self = Self::with_parameters(self.defaults);
+    }
+
+    /// Outputs before initialization come from a tire built for the purpose.
+    fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        let table = table();
+        let needs_tire = vrs.iter().any(|&vr| table[vr as usize].causality == Causality::Output);
+        let built;
+        let tire = match (&self.tire, needs_tire) {
+            (Some(t), _) => Some(t),
+            (None, true) => {
+                built = self.build_tire()?;
+                Some(&built)
+            }
+            (None, false) => None,
+        };
+        // Each output group is computed once, and only if asked for.
+        let (mut axle_cache, mut contact_cache) = (None, None);
+        let mut axle = || *axle_cache.get_or_insert_with(|| tire.map(|t| t.axle_load()).unwrap_or_default());
+        let mut contact =
+            || *contact_cache.get_or_insert_with(|| tire.map(|t| t.contact_deformation()).unwrap_or_default());
+        let (p, i) = (&self.params, &self.inputs);
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let var = &table[vr as usize];
+            *value = match var.binding {
+                Binding::Radius => p.radius,
+                Binding::Width => p.width,
+                Binding::Thickness => p.thickness,
+                Binding::Area => p.area,
+                Binding::Density => p.density,
+                Binding::BendingStiffness => p.bending_stiffness,
+                Binding::Pressure => p.pressure,
+                Binding::RadialStiffness => p.radial_stiffness,
+                Binding::TangentialStiffness => p.tangential_stiffness,
+                Binding::DampingRatio => match p.damping {
+                    Damping::ModalRatio(z) => z,
+                    Damping::Distributed { .. } => f64::NAN,
+                },
+                Binding::ContactAngle => p.contact_angle,
+                Binding::Gravity => self.gravity,
+                Binding::Omega => i.omega,
+                Binding::ContactFz => i.contact_fz,
+                Binding::ContactFx => i.contact_fx,
+                Binding::HubAx => i.hub_ax,
+                Binding::HubAz => i.hub_az,
+                Binding::AxleFx => axle().fx,
+                Binding::AxleFz => axle().fz,
+                Binding::AxleMy => axle().my,
+                Binding::ContactW => contact().w,
+                Binding::ContactV => contact().v,
+                Binding::ContactDw => contact().dw,
+                Binding::RingW(k) => tire.map_or(0.0, |t| {
+                    t.radial_displacement_at(p.contact_angle + TAU * k as f64 / PROFILE_POINTS as f64)
+                }),
+                Binding::OmegaCritical => modal::critical_speed(p).unwrap_or(f64::INFINITY),
+                _ => return Err(var.not_of_type("Real")),
+            };
+            // An overflowed output is refused, never returned (omega_critical is +inf on purpose
+            // where no critical speed exists).
+            if var.causality == Causality::Output && !value.is_finite() {
+                return Err(format!("{} = {}: {OVERFLOW}", var.name, *value));
+            }
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, var: &Variable) -> Option<i32> {
+        match var.binding {
+            Binding::Modes => Some(self.params.modes as i32),
+            Binding::Propagator => Some(propagator_code(self.propagator)),
+            _ => None,
+        }
+    }
+
+    fn get_boolean(&self, var: &Variable) -> Option<bool> {
+        (var.binding == Binding::InitEquilibrium).then_some(self.init_equilibrium)
+    }
+
+    fn set_real(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        let mut params = self.params;
+        let mut inputs = self.inputs;
+        match var.binding {
+            Binding::Radius => params.radius = value,
+            Binding::Width => params.width = value,
+            Binding::Thickness => params.thickness = value,
+            Binding::Area => params.area = value,
+            Binding::Density => params.density = value,
+            Binding::BendingStiffness => params.bending_stiffness = value,
+            Binding::Pressure => params.pressure = value,
+            Binding::RadialStiffness => params.radial_stiffness = value,
+            Binding::TangentialStiffness => params.tangential_stiffness = value,
+            Binding::DampingRatio => params.damping = Damping::ModalRatio(value),
+            Binding::ContactAngle => params.contact_angle = value,
+            Binding::Gravity if value < 0.0 => {
+                return Err(format!(
+                    "{} = {value} is out of range: it must be finite and >= 0; the value was not set",
+                    var.name
+                ));
+            }
+            Binding::Gravity => self.gravity = value,
+            binding => match input_field(&mut inputs, binding) {
+                Some(field) => *field = value,
+                None => return Err(format!("{} cannot be set", var.name)),
+            },
+        }
+        if let Err(e) = params.validate() {
+            return Err(parameter_message(&e));
+        }
+        self.params = params;
+        self.inputs = inputs;
+        Ok(())
+    }
+
+    fn set_integer(&mut self, var: &Variable, value: i32) -> Result<(), String> {
+        match var.binding {
+            Binding::Modes => self.params.modes = value as usize,
+            Binding::Propagator => {
+                self.propagator =
+                    if value == PROPAGATOR_EXACT { PropagatorKind::Exact } else { PropagatorKind::Perturbation }
+            }
+            _ => return Err(var.not_of_type("Integer")),
+        }
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, var: &Variable, value: bool) -> Result<(), String> {
+        match var.binding {
+            Binding::InitEquilibrium => self.init_equilibrium = value,
+            _ => return Err(var.not_of_type("Boolean")),
+        }
+        Ok(())
+    }
+
+    /// A rate of omega is kept but not applied: Omega is held per step (Omega-dot neglected).
+    fn set_real_input_derivative(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        match input_field(&mut self.input_rates, var.binding) {
+            Some(field) => *field = value,
+            None => return Err(format!("{} is not a Real input", var.name)),
+        }
+        Ok(())
+    }
+
+    fn save_settable(&self) -> Settable {
+        (self.params, self.propagator, self.init_equilibrium, self.gravity, self.inputs, self.input_rates)
+    }
+
+    fn restore_settable(&mut self, saved: Settable) {
+        (self.params, self.propagator, self.init_equilibrium, self.gravity, self.inputs, self.input_rates) = saved;
+    }
+
+    fn snapshot(&self) -> Self::Snapshot {
+        super::snapshot::Payload::of(self)
+    }
+
+    fn restore(&self, state: FmiState, snapshot: Self::Snapshot) -> Result<Self, String> {
+        snapshot.restore(state, self.defaults)
+    }
+}
