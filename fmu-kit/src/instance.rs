@@ -4,7 +4,7 @@
 use crate::logger::Logger;
 use crate::model::{CallResult, FmuModel};
 use crate::state::FmiState::{self, *};
-use crate::table::{Causality, Kind, Variability, Variable};
+use crate::table::{Causality, FmiType, Kind, Variability, Variable};
 use fmi_sys::fmi2::fmi2Status_fmi2OK;
 
 pub struct Instance<M: FmuModel> {
@@ -26,11 +26,11 @@ impl<M: FmuModel> Instance<M> {
         M::table().get(vr as usize).ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
-    /// The variable of `vr`, refused unless of type `wanted` (as [`Kind::type_name`]).
-    fn typed(vr: u32, wanted: &str) -> Result<&'static Var<M>, String> {
+    /// The variable of `vr`, refused unless of type `wanted`.
+    fn typed(vr: u32, wanted: FmiType) -> Result<&'static Var<M>, String> {
         let var = Self::variable(vr)?;
-        if var.kind.type_name() != wanted {
-            return Err(var.not_of_type(wanted));
+        if var.kind.fmi_type() != wanted {
+            return Err(var.not_of_type(wanted.name()));
         }
         Ok(var)
     }
@@ -116,7 +116,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let var = Self::typed(vr, "Real")?;
+        let var = Self::typed(vr, FmiType::Real)?;
         self.require_settable(var, &value)?;
         if !value.is_finite() {
             return Err(format!("{} = {value} is not finite; the value was not set", var.name));
@@ -152,14 +152,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
-        let var = Self::typed(vr, "Boolean")?;
+        let var = Self::typed(vr, FmiType::Boolean)?;
         self.require_settable(var, &value)?;
         self.model.set_boolean(var, value)
     }
 
     /// The String variable of `vr` (its value is read only once the type is right).
     pub fn string_variable(vr: u32) -> Result<&'static Var<M>, String> {
-        Self::typed(vr, "String")
+        Self::typed(vr, FmiType::String)
     }
 
     pub fn set_string(&mut self, var: &Var<M>, value: &str) -> Result<(), String> {
@@ -171,7 +171,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         // No allocation: this is on every step's path.
         for &vr in vrs {
-            Self::typed(vr, "Real")?;
+            Self::typed(vr, FmiType::Real)?;
         }
         self.model.get_reals(vrs, values)
     }

@@ -23,7 +23,7 @@ pub use logger::Logger;
 pub use model::{CallResult, FmuModel};
 pub use resources::resource_dir;
 pub use state::FmiState;
-pub use table::{Causality, Kind, TableBuilder, TableError, Unit, Variability, Variable};
+pub use table::{Causality, FmiType, Kind, TableBuilder, TableError, Unit, Variability, Variable};
 
 /// fmi2OK.
 pub const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;

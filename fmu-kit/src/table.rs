@@ -47,15 +47,39 @@ pub enum Kind {
     String { start: &'static str },
 }
 
+/// The four FMI 2.0 variable types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl FmiType {
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiType::Real => "Real",
+            FmiType::Integer => "Integer",
+            FmiType::Boolean => "Boolean",
+            FmiType::String => "String",
+        }
+    }
+}
+
 impl Kind {
+    pub fn fmi_type(&self) -> FmiType {
+        match self {
+            Kind::Real { .. } => FmiType::Real,
+            Kind::Integer { .. } => FmiType::Integer,
+            Kind::Boolean { .. } => FmiType::Boolean,
+            Kind::String { .. } => FmiType::String,
+        }
+    }
+
     /// The FMI type name: `Real`, `Integer`, `Boolean` or `String`.
     pub fn type_name(&self) -> &'static str {
-        match self {
-            Kind::Real { .. } => "Real",
-            Kind::Integer { .. } => "Integer",
-            Kind::Boolean { .. } => "Boolean",
-            Kind::String { .. } => "String",
-        }
+        self.fmi_type().name()
     }
 }
 

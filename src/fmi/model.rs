@@ -5,7 +5,7 @@
 use super::resources;
 use crate::model_description::INFO;
 use crate::physics::{
-    Damping, DynamicState, Inputs, Parameter, ParameterError, PropagatorKind, RefTire, TireError, TireParameters, modal,
+    Damping, Inputs, Parameter, ParameterError, PropagatorKind, RefTire, TireError, TireParameters, modal,
 };
 use crate::variables::{Binding, Causality, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, Variable};
 use fmu_kit::{CallResult, FmiState, FmuModel, Logger, ModelInfo, OK, WARNING};
@@ -137,32 +137,13 @@ fn parameter_message(e: &ParameterError) -> String {
 const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input, or, above the critical \
      speed with damping, a response that grows without bound); restore an earlier FMU state or reset";
 
-/// The first scalar output of the tire that is not finite, if any.
-fn non_finite_output(tire: &RefTire) -> Option<(&'static str, f64)> {
-    let a = tire.axle_load();
-    let c = tire.contact_deformation();
-    [
-        ("axle.Fx", a.fx),
-        ("axle.Fz", a.fz),
-        ("axle.My", a.my),
-        ("contact.w", c.w),
-        ("contact.v", c.v),
-        ("contact.dw", c.dw),
-    ]
-    .into_iter()
-    .find(|(_, v)| !v.is_finite())
-}
-
-/// Puts a tire back as it was before a refused step: time, inputs, and the modal state where the
-/// step changed it (`saved`). The core keeps its models consistent with the state itself.
-fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs), saved: Option<&DynamicState>) {
+/// Puts a tire back as it was before a refused step: its time and inputs. The core leaves its
+/// modal state untouched when it refuses a step (also one whose outputs would overflow).
+fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs)) {
     tire.set_time(time);
     // All three were accepted by this tire before, so they are accepted again.
     let _ = tire.set_inputs(inputs);
     let _ = tire.set_input_rates(rates);
-    if let Some(state) = saved {
-        let _ = tire.set_dynamic_state(state);
-    }
 }
 
 /// The field of `inputs` (or of their rates) that an input variable is bound to.
@@ -228,25 +209,15 @@ impl FmuModel for TireModel {
         let Some(tire) = self.tire.as_mut() else {
             return Err("the model is not initialized".into());
         };
-        // Above the critical speed with damping the response grows until the outputs overflow,
-        // before the state does: such a step is refused and undone, so the state is kept.
-        let saved = self.warned_supercritical.then(|| tire.dynamic_state());
         let before = (tire.time(), *tire.inputs(), *tire.input_rates());
         tire.set_inputs(inputs).map_err(|e| e.to_string())?;
         tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
         tire.set_time(communication_point);
-        let outcome = match tire.step(step) {
-            Err(e) => Err(format!("at t = {communication_point}: {e}")),
-            Ok(()) => match saved.as_ref().and_then(|_| non_finite_output(tire)) {
-                Some((name, value)) => {
-                    Err(format!("at t = {communication_point}: {name} = {value}: {OVERFLOW}; the step was not taken"))
-                }
-                None => Ok(()),
-            },
-        };
-        if let Err(message) = outcome {
-            undo_step(tire, before, saved.as_ref());
-            return Err(message);
+        // Above the critical speed with damping the response grows until the outputs overflow:
+        // the core refuses such a step and keeps its state.
+        if let Err(e) = tire.step(step) {
+            undo_step(tire, before);
+            return Err(format!("at t = {communication_point}: {e}"));
         }
         // The inputs ramped over the step as in the core (without gravity); their rates apply to
         // one step only.
@@ -340,7 +311,6 @@ impl FmuModel for TireModel {
 
     fn set_real(&mut self, var: &Variable, value: f64) -> Result<(), String> {
         let mut params = self.params;
-        let mut inputs = self.inputs;
         match var.binding {
             Binding::Radius => params.radius = value,
             Binding::Width => params.width = value,
@@ -360,8 +330,12 @@ impl FmuModel for TireModel {
                 ));
             }
             Binding::Gravity => self.gravity = value,
-            binding => match input_field(&mut inputs, binding) {
-                Some(field) => *field = value,
+            binding => match input_field(&mut self.inputs, binding) {
+                // An input: nothing else to check (it is finite), and this is on every step's path.
+                Some(field) => {
+                    *field = value;
+                    return Ok(());
+                }
                 None => return Err(format!("{} cannot be set", var.name)),
             },
         }
@@ -369,7 +343,6 @@ impl FmuModel for TireModel {
             return Err(parameter_message(&e));
         }
         self.params = params;
-        self.inputs = inputs;
         Ok(())
     }
 

@@ -99,7 +99,7 @@ impl fmt::Display for TireError {
             TireError::InvalidState(why) => write!(f, "invalid state: {why}"),
             TireError::OutputOverflow { time, output, value } => write!(
                 f,
-                "at t = {time} s the step would make {output} = {value}, too large to represent (an extreme parameter or input); the state was not updated"
+                "at t = {time} s the step would make {output} = {value}, too large to represent (an extreme parameter or input, or a response that grows without bound above the critical speed with damping); the state was not updated"
             ),
         }
     }
