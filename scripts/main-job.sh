@@ -2,6 +2,8 @@
 # The main job, on a fresh machine: set-up (Debian's libclang-dev, the pinned Python venv), the
 # FMU, the physics core's reference example, and the paper's cases run through the FMU with fmpy.
 # Writes results/ (one CSV and one PNG per figure, table2.csv, mode_convergence.*, summary.json).
+# Then the cleat run: the tire FMU on the quarter-car FMU in libcosim (systems/quarter-car), into
+# results/cosim/ (cleat.csv, cleat_forces.png, cleat_deflection.png, cleat_summary.json).
 # Extra arguments go to scripts/paper_cases.py, e.g. `--docs docs/figures` (the figures of
 # docs/validation.md) or `--smoke` (0.02 s instead of 0.2 s).
 set -euo pipefail
@@ -24,5 +26,13 @@ cargo build --release -q --example reference
 
 echo "== main job: the paper's cases through fmpy"
 .venv/bin/python scripts/paper_cases.py --out results/ --fmu "$fmu" --reference target/release/examples/reference "$@"
+
+echo "== main job: the quarter-car FMU and the system files (target/ssp/, target/osp/quarter-car/)"
+cargo run --release -q -p fmu-build -- --model quarter-car >/dev/null
+cargo build --release -q --example cosim_reference
+.venv/bin/python scripts/cosim_system.py --pack
+
+echo "== main job: the cleat run through libcosim"
+.venv/bin/python scripts/cleat_run.py --out results/cosim --reference target/release/examples/cosim_reference
 
 echo "== main job: done in ${SECONDS} s; results in results/"

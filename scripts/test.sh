@@ -7,9 +7,11 @@ bash scripts/setup.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 # The FMU first: tests/fmu_import.rs and the Python tests load target/fmu/ref_tire.fmu.
-cargo run --release -q -p fmu-build >/dev/null
+cargo run --release -q -p fmu-build >/dev/null && cargo run --release -q -p fmu-build -- --model quarter-car >/dev/null
 # The physics core's outputs, which the Python tests compare the FMU with.
 cargo build --release -q --example reference
+# The quarter-car system's references (monolithic, in-process masters), for tests/python.
+cargo build --release -q --example cosim_reference
 cargo test --workspace
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python

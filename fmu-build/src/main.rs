@@ -11,9 +11,9 @@
 //!   as `resources/params.json`; its GUID is derived from it (`model_description::for_tire`), and the
 //!   same binary accepts it at fmi2Instantiate (see `docs/parameter-files.md`).
 //!
-//! Adding a model (for example the quarter car): its crate implements `fmu_kit::FmuModel` and
-//! invokes `fmu_kit::export_fmi2!` in its cdylib; fmu-build needs only its description and table,
-//! from a source file of the model that uses nothing but fmu-kit (see [`MODELS`]). fmu-build must
+//! Adding a model (as the quarter car, quarter-car-fmu): its crate implements `fmu_kit::FmuModel`
+//! and invokes `fmu_kit::export_fmi2!` in its cdylib; fmu-build needs only its description and
+//! table, from a source file of the model that uses nothing but fmu-kit (see [`MODELS`]). fmu-build must
 //! not link the model's library: that would put a second set of fmi2 symbols into this binary,
 //! next to the tire's.
 
@@ -34,12 +34,21 @@ use ref_tire::params_file::ParameterFile;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+/// The quarter car's description and table: a file of its FMU crate that uses only fmu-kit and
+/// std. fmu-build must not link the crate itself (a second set of fmi2 symbols next to the tire's).
+#[path = "../../quarter-car-fmu/src/description.rs"]
+#[allow(dead_code)]
+mod quarter_car;
+
 /// A model fmu-build packs: what differs from one FMU to another.
 struct Model {
     /// The `--model` value.
     name: &'static str,
-    /// The cargo package of its cdylib, `lib<modelIdentifier>.so`.
+    /// The cargo package of its cdylib.
     package: &'static str,
+    /// The cargo library name of that package: the cdylib is `lib<library>.so`, packed as
+    /// `binaries/<platform>/<modelIdentifier>.so`.
+    library: &'static str,
     /// The folder, from the workspace root (empty: the root), of its committed `modelDescription/`
     /// and `README.md`.
     folder: &'static str,
@@ -55,6 +64,7 @@ const MODELS: &[Model] = &[
     Model {
         name: "ref-tire",
         package: "ref-tire",
+        library: "ref_tire",
         folder: "",
         info: model_description::INFO,
         generated: || Ok(model_description::generated().clone()),
@@ -69,24 +79,30 @@ const MODELS: &[Model] = &[
              table and how to build this FMU (cargo run --release -p fmu-build).",
         ],
     },
-    // The quarter car. Its crate keeps its `fmu_kit::ModelInfo` (INFO), its table
-    // (`variables()`) and its binding enum in `quarter-car/src/description.rs`, a file that uses
-    // only fmu_kit and std and that fmu-build compiles in with
-    //
-    //     #[path = "../../quarter-car/src/description.rs"]
-    //     #[allow(dead_code)]
-    //     mod quarter_car;
-    //
-    // and the entry:
-    //
-    // Model {
-    //     name: "quarter-car",
-    //     package: "quarter-car",
-    //     folder: "quarter-car",
-    //     info: quarter_car::INFO,
-    //     generated: || Generated::of(&quarter_car::INFO, &quarter_car::variables()),
-    //     documentation: &["The quarter-car suspension model ..., as an FMI 2.0 co-simulation FMU."],
-    // },
+    // The quarter car. Its FMI adapter is the crate quarter-car-fmu (the physics crate quarter-car
+    // exports no fmi2 symbols, so that the root crate's tests can link it next to ref_tire); the
+    // description and table come from its src/description.rs, compiled in below.
+    Model {
+        name: "quarter-car",
+        package: "quarter-car-fmu",
+        library: "quarter_car_fmu",
+        folder: "quarter-car-fmu",
+        info: quarter_car::INFO,
+        generated: || Generated::of(&quarter_car::INFO, &quarter_car::variables()),
+        documentation: &[
+            "A quarter car (body, suspension spring and damper, hub) on a point-contact road with \
+             flat, step, cleat and sine profiles, as an FMI 2.0 co-simulation FMU, to drive the REF \
+             tire FMU (ref_tire.fmu).",
+            "Inputs: the tire's axle.Fz, contact.w and contact.dw. Outputs: hub.az (to the tire's \
+             hub.az, without gravity), contact.Fz (to the tire's contact.Fz), wheel.omega (to the \
+             tire's omega), and the heights, velocities and accelerations of body and hub. hub.az \
+             and contact.Fz depend directly on the inputs: evaluate the tire first at each \
+             communication point. See modelDescription.xml for every variable.",
+            "docs/cosimulation.md of the ref-tire source repository documents the coupling, the \
+             init.equilibrium scheme and the communication step (1e-4 s with the default tire and \
+             its exact propagator, propagator = 2, and gravity = 9.81).",
+        ],
+    },
 ];
 
 fn model_names() -> impl Iterator<Item = &'static str> {
@@ -175,12 +191,13 @@ fn write_if_changed(path: &Path, text: &str) -> Result<()> {
     Ok(())
 }
 
-/// Platform folder and file name of the binary inside the FMU, and cargo's name for it.
-fn platform(id: &str) -> Result<(&'static str, String, String)> {
+/// Platform folder and file name of the binary inside the FMU, and cargo's name for the cdylib of
+/// the library `lib`.
+fn platform(id: &str, lib: &str) -> Result<(&'static str, String, String)> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok(("linux64", format!("{id}.so"), format!("lib{id}.so"))),
-        ("windows", "x86_64") => Ok(("win64", format!("{id}.dll"), format!("{id}.dll"))),
-        ("macos", "x86_64" | "aarch64") => Ok(("darwin64", format!("{id}.dylib"), format!("lib{id}.dylib"))),
+        ("linux", "x86_64") => Ok(("linux64", format!("{id}.so"), format!("lib{lib}.so"))),
+        ("windows", "x86_64") => Ok(("win64", format!("{id}.dll"), format!("{lib}.dll"))),
+        ("macos", "x86_64" | "aarch64") => Ok(("darwin64", format!("{id}.dylib"), format!("lib{lib}.dylib"))),
         (os, arch) => Err(format!("no FMI 2.0 platform folder for {os}/{arch}")),
     }
 }
@@ -251,7 +268,7 @@ fn build_fmu(model: &Model, build: bool, params: Option<&Path>, out: Option<Path
     let generated = (model.generated)().map_err(|e| format!("{}: {e}", model.name))?;
     let flavour = flavour(model, &generated, params)?;
     let id = model.info.model_identifier;
-    let (platform, binary_name, cargo_name) = platform(id)?;
+    let (platform, binary_name, cargo_name) = platform(id, model.library)?;
     if build {
         build_library(&root, model.package)?;
     }

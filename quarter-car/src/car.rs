@@ -139,6 +139,9 @@ pub struct QuarterCar {
     propagator: Option<(f64, Matrix6<f64>)>,
 }
 
+/// Relative difference of step sizes within which [`QuarterCar::step`] reuses its propagator.
+pub const PROPAGATOR_REUSE: f64 = 1e-12;
+
 fn check_finite(inputs: &Inputs) -> Result<(), QuarterCarError> {
     match inputs.named().into_iter().find(|(_, v)| !v.is_finite()) {
         Some((name, value)) => Err(QuarterCarError::NonFiniteInput { name, value }),
@@ -296,14 +299,21 @@ impl QuarterCar {
     }
 
     /// Advances by h with the axle force held: exactly (matrix exponential of the augmented
-    /// linear system, rebuilt only when h changes), so the quarter car adds no step error of
+    /// linear system, rebuilt only when h changes by more than [`PROPAGATOR_REUSE`] relative), so the quarter car adds no step error of
     /// its own. The road coordinate advances by omega r h. On error the car is unchanged.
     pub fn step(&mut self, h: f64) -> Result<(), QuarterCarError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(QuarterCarError::InvalidStep(h));
         }
+        // The cached e^{A h_0} is reused for |h - h_0| <= 1e-12 h_0: a master's time grid (fmpy
+        // steps by t_{k+1} - t_k) changes H in its last bits, which would rebuild it every step.
+        // d/dh e^{A h} = A e^{A h}, so the reuse changes the propagator by at most
+        // ||A|| |h - h_0| <= 1e-12 ||A h_0||, below 2e-13 for the defaults at H = 1e-4 s
+        // (||A||_inf = 1.6e3 1/s, the hub's row): an O(1e-13) relative error per step, far below
+        // the coupling error (O(H), 1e-5 relative) and near the rounding of the product itself.
+        // The key stays h_0, so the reuse cannot drift. Equal h gives bit-equal results as before.
         let phi = match self.propagator {
-            Some((key, phi)) if key.to_bits() == h.to_bits() => phi,
+            Some((key, phi)) if (h - key).abs() <= PROPAGATOR_REUSE * key => phi,
             _ => {
                 let phi = (self.generator() * h).exp();
                 self.propagator = Some((h, phi));
@@ -384,6 +394,20 @@ mod tests {
         let (sa, sb) = (a.state(), b.state());
         assert!((sa.hub_z - sb.hub_z).abs() < 1e-13 && (sa.hub_vz - sb.hub_vz).abs() < 1e-12, "{sa:?} {sb:?}");
         assert!((sa.body_z - sb.body_z).abs() < 1e-13 && (sa.body_vz - sb.body_vz).abs() < 1e-12);
+    }
+
+    #[test]
+    fn propagator_is_reused_within_a_relative_1e_12_of_the_step() {
+        // A step 4 ulp longer reuses the propagator of 1e-4 s (one fresh build would differ from
+        // it by ~1e-16 relative); a step 1e-9 longer rebuilds it.
+        let mut a = QuarterCar::new(QuarterCarParameters::default()).unwrap();
+        a.set_inputs(Inputs { axle_fz: 5000.0, ..Default::default() }).unwrap();
+        a.step(1e-4).unwrap();
+        let close = f64::from_bits(1e-4f64.to_bits() + 4);
+        a.step(close).unwrap();
+        assert_eq!(a.propagator.unwrap().0, 1e-4);
+        a.step(1e-4 * (1.0 + 1e-9)).unwrap();
+        assert_eq!(a.propagator.unwrap().0, 1e-4 * (1.0 + 1e-9));
     }
 
     #[test]

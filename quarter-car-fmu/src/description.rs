@@ -1,0 +1,166 @@
+//! The quarter car FMU's description and its one variable table. `modelDescription.xml`, the
+//! README's variable table and the get/set dispatch of the FMU are all generated from
+//! [`variables`]; the value reference of a variable is its index.
+//!
+//! This file uses nothing but `fmu_kit` and `std`: fmu-build compiles it in with `#[path]` (to
+//! write the generated files and pack the FMU without linking this crate's fmi2 symbols). So no
+//! `env!("CARGO_PKG_...")` here (it would be fmu-build's); the crate's tests check the literals.
+
+use fmu_kit::{Causality, DefaultExperiment, Kind, ModelInfo, TableBuilder, Unit, Variable};
+
+/// What a variable is bound to in the model; the FMU dispatches on this.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Binding {
+    BodyMass,
+    HubMass,
+    RingMass,
+    Radius,
+    SuspensionStiffness,
+    SuspensionDamping,
+    SuspensionLength,
+    Gravity,
+    Omega,
+    ContactStiffness,
+    ContactDamping,
+    RoadProfile,
+    RoadHeight,
+    RoadLength,
+    RoadStart,
+    InitEquilibrium,
+    StaticContactFz,
+    StaticAxleFz,
+    AxleFz,
+    ContactW,
+    ContactDw,
+    HubZ,
+    HubVz,
+    HubAz,
+    BodyZ,
+    BodyVz,
+    BodyAz,
+    SuspensionForce,
+    ContactFz,
+    Penetration,
+    RoadZ,
+    RoadX,
+    WheelOmega,
+}
+
+/// The units of the table.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
+    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
+    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
+    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
+    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
+    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
+    Unit { name: "N/m", kg: 1, m: 0, s: -2, rad: 0 },
+    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0 },
+];
+
+/// Log categories of the FMU: name and description.
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    ("logEvents", "Lifecycle: instantiation, initialization, reset"),
+    ("logStatusWarning", "Warnings"),
+    ("logStatusError", "Errors: refused calls, bad input, corrupted states"),
+];
+
+/// The quarter car FMU's description, besides its variable table.
+pub const INFO: ModelInfo<'static> = ModelInfo {
+    model_name: "QuarterCar",
+    model_identifier: "quarter_car",
+    package: "quarter-car-fmu",
+    description: "A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire \
+                  FMU in co-simulation",
+    version: "0.1.0",
+    license: "MIT OR Apache-2.0",
+    generation_tool: "ref-tire fmu-build",
+    table_source: "quarter-car-fmu/src/description.rs",
+    units: UNITS,
+    log_categories: LOG_CATEGORIES,
+    // The default cleat is crossed by 75 ms; 0.3 s shows the wheel hop settle. The step is the
+    // one docs/cosimulation.md recommends with the default tire (a quarter of the stability limit).
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.3, step_size: 1e-4 },
+    // The inputs are held over a step (zero-order hold, as the in-process co-simulation).
+    can_interpolate_inputs: false,
+    state_magic: *b"QCARFMU\0",
+};
+
+/// Start value of `ring.m`: 2 pi r rho A of the default tire (r = 0.285 m, rho = 2280 kg/m^3,
+/// A = 0.0016 m^2), 6.5325 kg; the same product as `quarter_car::DEFAULT_RING_MASS`.
+pub const RING_M_START: f64 = 2.0 * std::f64::consts::PI * 0.285 * 2280.0 * 0.0016;
+
+/// Start value of the input `axle.Fz`: the static axle force (body.m + hub.m) gravity of the
+/// defaults, (300 + 30) 9.81 N.
+pub const AXLE_FZ_START: f64 = 3237.3;
+
+/// Start value of the input `contact.w`: the default tire's static contact.w under the default
+/// quarter car, -9.523038 mm (the tire's `init.equilibrium` with `propagator` = 2, `gravity` =
+/// 9.81, `omega` = 60 and `contact.Fz` = `contact.Fz0` gives -9.5230378e-3 m; the root crate's
+/// tests/cosim_fmus.rs checks it to 1 nm, 3.5 mN of contact force). A master that propagates the
+/// tire's contact.w during initialization overrides it.
+pub const CONTACT_W_START: f64 = -0.009523038;
+
+/// The variable table, in value-reference order.
+pub fn variables() -> Vec<Variable<Binding>> {
+    use Binding as B;
+    use Causality::*;
+    let real = |unit, start: f64| Kind::Real { unit, start: Some(start) };
+    let calculated = |unit| Kind::Real { unit, start: None };
+    let mut t = TableBuilder::new();
+    t.push("body.m", Parameter, real("kg", 300.0), B::BodyMass, "Sprung (body) mass m_s");
+    let hub_m = "Hub (unsprung) mass m_h, without the tire's ring";
+    t.push("hub.m", Parameter, real("kg", 30.0), B::HubMass, hub_m);
+    let ring_m = "The tire's ring mass 2 pi r rho A, for the static balance only";
+    t.push("ring.m", Parameter, real("kg", RING_M_START), B::RingMass, ring_m);
+    let ring_r = "Tire radius r, hub centre to the undeformed contact point (= the tire's ring.r)";
+    t.push("ring.r", Parameter, real("m", 0.285), B::Radius, ring_r);
+    t.push("suspension.k", Parameter, real("N/m", 2.0e4), B::SuspensionStiffness, "Suspension stiffness k_s");
+    t.push("suspension.c", Parameter, real("N.s/m", 1500.0), B::SuspensionDamping, "Suspension damping c_s");
+    let l0 = "Free length of the suspension spring (body.z - hub.z unloaded)";
+    t.push("suspension.l0", Parameter, real("m", 0.3), B::SuspensionLength, l0);
+    t.push("gravity", Parameter, real("m/s2", 9.81), B::Gravity, "Gravitational acceleration, acting in -z");
+    let omega = "Wheel spin, positive = rolling forward; road speed omega r";
+    t.push("omega", Parameter, real("rad/s", 60.0), B::Omega, omega);
+    t.push("contact.k", Parameter, real("N/m", 3.5e6), B::ContactStiffness, "Contact penalty stiffness k_c");
+    t.push("contact.c", Parameter, real("N.s/m", 200.0), B::ContactDamping, "Contact penalty damping c_c");
+    let profile = Kind::Integer { start: 0, min: 0, max: 3 };
+    let profile_text = "0 flat, 1 step (half-cosine ramp), 2 cleat ((1 - cos) bump), 3 sine";
+    t.push("road.profile", Parameter, profile, B::RoadProfile, profile_text);
+    let height = "Step height, cleat height or sine amplitude";
+    t.push("road.height", Parameter, real("m", 0.01), B::RoadHeight, height);
+    let length = "Ramp length, cleat length or wavelength (> 0)";
+    t.push("road.length", Parameter, real("m", 0.3), B::RoadLength, length);
+    t.push("road.start", Parameter, real("m", 1.0), B::RoadStart, "Road coordinate where the feature begins");
+    let equilibrium = "Start at rest in the static equilibrium for the input contact.w (else: unloaded)";
+    t.push("init.equilibrium", Parameter, Kind::Boolean { start: true }, B::InitEquilibrium, equilibrium);
+    let fz0 = "Static contact force (body.m + hub.m + ring.m) gravity: the start value of the tire's contact.Fz";
+    t.push("contact.Fz0", CalculatedParameter, calculated("N"), B::StaticContactFz, fz0);
+    let axle0 = "Static axle force (body.m + hub.m) gravity";
+    t.push("axle.Fz0", CalculatedParameter, calculated("N"), B::StaticAxleFz, axle0);
+    let axle = "Force of the tire on the hub, z up (the tire's axle.Fz)";
+    t.push("axle.Fz", Input, real("N", AXLE_FZ_START), B::AxleFz, axle);
+    let w = "Radial ring displacement at the contact point, positive outward (the tire's contact.w)";
+    t.push("contact.w", Input, real("m", CONTACT_W_START), B::ContactW, w);
+    t.push("contact.dw", Input, real("m/s", 0.0), B::ContactDw, "Rate of contact.w (the tire's contact.dw)");
+    let deps = |names: &[&str]| Some(names.iter().map(|n| n.to_string()).collect());
+    t.push("hub.z", Output, calculated("m"), B::HubZ, "Hub height");
+    t.push("hub.vz", Output, calculated("m/s"), B::HubVz, "Hub velocity, z up");
+    let hub_az = "Hub acceleration, z up, without gravity (to the tire's hub.az)";
+    t.push("hub.az", Output, calculated("m/s2"), B::HubAz, hub_az).dependencies = deps(&["axle.Fz"]);
+    t.push("body.z", Output, calculated("m"), B::BodyZ, "Body height");
+    t.push("body.vz", Output, calculated("m/s"), B::BodyVz, "Body velocity, z up");
+    t.push("body.az", Output, calculated("m/s2"), B::BodyAz, "Body acceleration, z up");
+    let fs = "Suspension force on the hub, z up";
+    t.push("suspension.F", Output, calculated("N"), B::SuspensionForce, fs);
+    let fz = "Road force on the tread, toward the hub (to the tire's contact.Fz)";
+    t.push("contact.Fz", Output, calculated("N"), B::ContactFz, fz).dependencies = deps(&["contact.w", "contact.dw"]);
+    let penetration = "Penetration of the tread's contact point into the road (< 0: a gap)";
+    t.push("contact.penetration", Output, calculated("m"), B::Penetration, penetration).dependencies =
+        deps(&["contact.w"]);
+    t.push("road.z", Output, calculated("m"), B::RoadZ, "Road height under the contact point");
+    t.push("road.x", Output, calculated("m"), B::RoadX, "Road coordinate of the contact point (omega r t)");
+    let wheel = "The wheel spin omega, to connect to the tire's omega input (one value for both FMUs)";
+    t.push("wheel.omega", Output, calculated("rad/s"), B::WheelOmega, wheel);
+    t.build()
+}
