@@ -464,6 +464,21 @@ fn stable_just_below_the_communication_step_limit_and_unstable_above() {
 }
 
 #[test]
+fn jacobi_stable_just_below_its_limit_and_unstable_above() {
+    // libcosim and fmpy's SSP runner exchange as Jacobi does; the sweep puts its limit on the
+    // cleat at 1.46e-4 s. Just below it (1.4e-4) the run settles as in the test above (measured
+    // tail 0.14 % of the static load, penetration >= 0.38 mm; asserted 1 % and contact kept);
+    // above it (1.6e-4) the tread leaves the road (measured tail 140 %, penetration -0.56 mm).
+    let s = cleat();
+    let (tail, min_pen) = cleat_tail(&s, Exchange::Jacobi, 1.4e-4);
+    println!("Jacobi, H = 1.4e-4: tail deviation {:.3} %, smallest penetration {min_pen:.3e} m", tail * 100.0);
+    assert!(tail < 0.01 && min_pen > 0.0, "{tail} {min_pen}");
+    let (tail, min_pen) = cleat_tail(&s, Exchange::Jacobi, 1.6e-4);
+    println!("Jacobi, H = 1.6e-4: tail deviation {:.3} %, smallest penetration {min_pen:.3e} m", tail * 100.0);
+    assert!(tail > 0.3 && min_pen < 0.0, "{tail} {min_pen}");
+}
+
+#[test]
 #[ignore = "a sweep for docs/cosimulation.md, about 30 s"]
 fn stability_sweep() {
     // The first unstable communication step on the cleat, against each parameter in turn.
