@@ -173,6 +173,13 @@ fn through_c_abi(c: &mut Criterion) {
                     black_box(&values);
                 })
             });
+            // fmi2DoStep alone (inputs as last set), for the ratio to the bare kernel.
+            group.bench_function(BenchmarkId::new("fmi2DoStep_only", n), |b| {
+                b.iter(|| {
+                    black_box(fmi2DoStep(fmu, t, H, 1));
+                    t += H;
+                })
+            });
             fmi2FreeInstance(fmu);
         }
     }

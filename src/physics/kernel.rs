@@ -212,7 +212,9 @@ pub(crate) struct StepLoads {
     pub hub_change: C,
 }
 
-/// Contact-point outputs, and whether every new state value is finite.
+/// Contact-point outputs, and `finite`: false if a new state value is not finite (y' is checked
+/// directly; y through w and v, since each Im y_n enters w with weight -n, 0 * NaN included, and
+/// each Re y_n enters v) or if w or v overflows.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct StepSums {
     pub w: f64,
@@ -268,7 +270,7 @@ pub(crate) fn advance(
     }
 }
 
-/// [`advance`], with the ramp terms compiled in or out. Non-finite values are caught by summing
+/// [`advance`], with the ramp terms compiled in or out. Non-finite rates are caught by summing
 /// x * 0 (NaN exactly for NaN and infinite x) in the same pass.
 fn advance_modes<const RAMP: bool>(
     state: &ModalState,
@@ -298,12 +300,12 @@ fn advance_modes<const RAMP: bool>(
         if b == 0 {
             add_hub_load(&mut n, table, loads, RAMP);
         }
-        check += (scale(n.y_re, 0.0) + scale(n.y_im, 0.0)) + (scale(n.u_re, 0.0) + scale(n.u_im, 0.0));
+        check += scale(n.u_re, 0.0) + scale(n.u_im, 0.0);
         sums.add(&n, &weights[b]);
         new[b] = n;
     }
     let (w, v, dw) = sums.total();
-    StepSums { w, v, dw, finite: check.to_array().iter().sum::<f64>() == 0.0 }
+    StepSums { w, v, dw, finite: check.to_array().iter().sum::<f64>() == 0.0 && w.is_finite() && v.is_finite() }
 }
 
 /// The hub-acceleration load on mode n = 1 (lane 1 of block 0).

@@ -131,8 +131,9 @@ pub struct RefTire {
     /// the rotating-frame state of Eq. 11 and theta0 = phi0 - Theta (see [`super::kernel`]).
     state: ModalState,
     next: ModalState,
-    /// The contact deformation of the current state.
+    /// The outputs of the current state.
     contact: ContactDeformation,
+    axle: AxleLoad,
     time: f64,
     ring_angle: f64,
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
@@ -180,6 +181,7 @@ impl RefTire {
             state: ModalState::zeros(count),
             next: ModalState::zeros(count),
             contact: ContactDeformation::default(),
+            axle: AxleLoad::default(),
             time: 0.0,
             ring_angle: 0.0,
             ring_speed: 0.0,
@@ -193,6 +195,7 @@ impl RefTire {
             torsional_damping: super::modal::modal_damping(&params, 0),
         };
         tire.rebuild_models(0.0);
+        tire.refresh_outputs();
         Ok(tire)
     }
 
@@ -308,11 +311,11 @@ impl RefTire {
             let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
             let axle = self.axle_load_of(&self.next);
             let outputs = [("contact.w", contact.w), ("contact.v", contact.v), ("contact.dw", contact.dw)];
-            let axle = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
-            match outputs.into_iter().chain(axle).find(|(_, v)| !v.is_finite()) {
+            let forces = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
+            match outputs.into_iter().chain(forces).find(|(_, v)| !v.is_finite()) {
                 Some((output, value)) => Some(TireError::OutputOverflow { time: self.time, output, value }),
                 None => {
-                    self.contact = contact;
+                    (self.contact, self.axle) = (contact, axle);
                     None
                 }
             }
@@ -340,7 +343,7 @@ impl RefTire {
     /// Puts every mode at rest.
     pub fn set_at_rest(&mut self) {
         self.state.fill_zero();
-        self.contact = ContactDeformation::default();
+        self.refresh_outputs();
     }
 
     /// Puts every mode in the steady state of the current propagator under the current inputs,
@@ -365,14 +368,14 @@ impl RefTire {
             self.state.set(n, s[0], s[1]);
         }
         self.ring_speed = loads.omega;
-        self.refresh_contact();
+        self.refresh_outputs();
         Ok(())
     }
 
     /// Force and moment of the tire on the hub, ISO 8855. Only n = 1 loads the hub's force and
     /// n = 0 its moment: the sidewall springs and dampers integrated over the circumference.
     pub fn axle_load(&self) -> AxleLoad {
-        self.axle_load_of(&self.state)
+        self.axle
     }
 
     fn axle_load_of(&self, state: &ModalState) -> AxleLoad {
@@ -391,10 +394,11 @@ impl RefTire {
         self.contact
     }
 
-    /// Recomputes the contact deformation of the state, with the models of its ring speed.
-    fn refresh_contact(&mut self) {
+    /// Recomputes the outputs of the state, with the models of its ring speed.
+    fn refresh_outputs(&mut self) {
         let (w, v, dw) = contact_sums(&self.state, &self.output_weights);
         self.contact = ContactDeformation { w, v, dw };
+        self.axle = self.axle_load_of(&self.state);
     }
 
     /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
@@ -442,7 +446,7 @@ impl RefTire {
         }
         let rotor = self.contact_to_ring(n).conj();
         self.state.set(n, C::new(state.a, state.b) * rotor, C::new(state.a_dot, state.b_dot) * rotor);
-        self.refresh_contact();
+        self.refresh_outputs();
         Ok(())
     }
 
@@ -483,7 +487,7 @@ impl RefTire {
             self.state.set(n, C::new(m.a, m.b), C::new(m.a_dot, m.b_dot));
         }
         self.sync_models();
-        self.refresh_contact();
+        self.refresh_outputs();
         Ok(())
     }
 
