@@ -247,11 +247,9 @@ impl FmuModel for TireModel {
             }
             (None, false) => None,
         };
-        // Each output group is computed once, and only if asked for.
-        let (mut axle_cache, mut contact_cache) = (None, None);
-        let mut axle = || *axle_cache.get_or_insert_with(|| tire.map(|t| t.axle_load()).unwrap_or_default());
-        let mut contact =
-            || *contact_cache.get_or_insert_with(|| tire.map(|t| t.contact_deformation()).unwrap_or_default());
+        // The core keeps the scalar outputs of its state: these are copies.
+        let axle = tire.map(RefTire::axle_load).unwrap_or_default();
+        let contact = tire.map(RefTire::contact_deformation).unwrap_or_default();
         let (p, i) = (&self.params, &self.inputs);
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let var = &table[vr as usize];
@@ -276,12 +274,12 @@ impl FmuModel for TireModel {
                 Binding::ContactFx => i.contact_fx,
                 Binding::HubAx => i.hub_ax,
                 Binding::HubAz => i.hub_az,
-                Binding::AxleFx => axle().fx,
-                Binding::AxleFz => axle().fz,
-                Binding::AxleMy => axle().my,
-                Binding::ContactW => contact().w,
-                Binding::ContactV => contact().v,
-                Binding::ContactDw => contact().dw,
+                Binding::AxleFx => axle.fx,
+                Binding::AxleFz => axle.fz,
+                Binding::AxleMy => axle.my,
+                Binding::ContactW => contact.w,
+                Binding::ContactV => contact.v,
+                Binding::ContactDw => contact.dw,
                 Binding::RingW(k) => tire.map_or(0.0, |t| {
                     t.radial_displacement_at(p.contact_angle + TAU * k as f64 / PROFILE_POINTS as f64)
                 }),
