@@ -2,10 +2,9 @@
 //! resource location it accepts the GUID derived from that file (and the default GUID), starts and
 //! resets to the file's values, and refuses any other GUID or an unusable file with a log message.
 
-use std::cell::RefCell;
+use fmu_kit::log_capture::{self, take_text as messages};
 use std::ffi::CString;
 use std::path::Path;
-use std::sync::Once;
 
 use fmi_sys::fmi2::*;
 use ref_tire::fmi::exports::*;
@@ -15,44 +14,6 @@ use ref_tire::physics::{TireParameters, modal};
 use ref_tire::variables::variables;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
-
-thread_local! {
-    static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
-}
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.with(|m| m.borrow_mut().push(record.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
-static INSTALL: Once = Once::new();
-
-/// Messages logged on this thread since the last call, one per line.
-fn messages() -> String {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut())).join("\n")
-}
-
-fn callbacks() -> Box<fmi2CallbackFunctions> {
-    INSTALL.call_once(|| {
-        log::set_logger(&RECORDER).expect("one logger");
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    Box::new(fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    })
-}
 
 fn vr(name: &str) -> u32 {
     variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
@@ -66,7 +27,7 @@ struct Fmu {
 
 impl Fmu {
     fn try_new(guid: &str, resource_location: &str) -> Option<Fmu> {
-        let callbacks = callbacks();
+        let callbacks = Box::new(log_capture::callbacks());
         let (guid, location) = (CString::new(guid).unwrap(), CString::new(resource_location).unwrap());
         // SAFETY: valid strings and callbacks that outlive the call.
         let c = unsafe {

@@ -17,6 +17,8 @@ pub mod snapshot;
 pub mod state;
 pub mod table;
 
+pub mod log_capture;
+
 pub use description::{DefaultExperiment, Generated, ModelInfo};
 pub use fmi_sys::fmi2;
 pub use logger::Logger;

@@ -7,10 +7,9 @@ use fmu_kit::{
     CallResult, DefaultExperiment, FmiState, FmuModel, Generated, Kind, Logger, ModelInfo, OK, TableBuilder, Unit,
     Variable,
 };
-use std::cell::RefCell;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::{Once, OnceLock};
+use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum B {
@@ -183,43 +182,10 @@ impl FmuModel for Toy {
 fmu_kit::export_fmi2!(Toy);
 
 // ---------------------------------------------------------------------------------------------
-// A small harness: a logger that records messages per thread, and one instance.
-
-thread_local! {
-    static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
-}
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.with(|m| m.borrow_mut().push(record.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
-static INSTALL: Once = Once::new();
+// A small harness: one instance, with the messages it logs on this thread.
 
 fn messages() -> Vec<String> {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut()))
-}
-
-fn callbacks() -> fmi2CallbackFunctions {
-    INSTALL.call_once(|| {
-        log::set_logger(&RECORDER).expect("one logger");
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    }
+    fmu_kit::log_capture::take_messages().into_iter().map(|(_, m)| m).collect()
 }
 
 fn vr(name: &str) -> u32 {
@@ -233,7 +199,7 @@ struct Fmu {
 
 impl Fmu {
     fn new() -> Fmu {
-        let callbacks = Box::new(callbacks());
+        let callbacks = Box::new(fmu_kit::log_capture::callbacks());
         let guid = CString::new(guid()).unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {

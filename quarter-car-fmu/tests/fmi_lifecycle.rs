@@ -3,53 +3,14 @@
 //! of docs/cosimulation.md and FMU states.
 
 use fmi_sys::fmi2::*;
+use fmu_kit::log_capture::{self, take_text as messages};
 use quarter_car::{QuarterCarParameters, RoadProfile};
 use quarter_car_fmu::description::{Binding, INFO, UNITS, variables};
 use quarter_car_fmu::exports::*;
-use std::cell::RefCell;
 use std::ffi::CString;
-use std::sync::Once;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
-
-thread_local! {
-    static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
-}
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.with(|m| m.borrow_mut().push(record.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
-static INSTALL: Once = Once::new();
-
-/// The messages logged on this thread since the last call, joined.
-fn messages() -> String {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut())).join("\n")
-}
-
-fn callbacks() -> Box<fmi2CallbackFunctions> {
-    INSTALL.call_once(|| {
-        log::set_logger(&RECORDER).expect("one logger");
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    Box::new(fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    })
-}
 
 fn vr(name: &str) -> u32 {
     variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
@@ -63,7 +24,7 @@ struct Fmu {
 
 impl Fmu {
     fn try_with_guid(guid: &str) -> Option<Fmu> {
-        let callbacks = callbacks();
+        let callbacks = Box::new(log_capture::callbacks());
         let guid = CString::new(guid).unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {

@@ -5,56 +5,19 @@
 use fmi_sys::fmi2::*;
 use ref_tire::fmi::exports::*;
 use ref_tire::variables::variables;
-use std::cell::RefCell;
 use std::ffi::CString;
-use std::sync::Once;
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
 pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-thread_local! {
-    static MESSAGES: RefCell<Vec<(log::Level, String)>> = const { RefCell::new(Vec::new()) };
-}
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.with(|m| m.borrow_mut().push((record.level(), record.args().to_string())));
-    }
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
-static INSTALL: Once = Once::new();
-
 /// Messages logged on this thread since the last call.
-pub fn take_messages() -> Vec<(log::Level, String)> {
-    MESSAGES.with(|m| std::mem::take(&mut *m.borrow_mut()))
-}
+pub use fmu_kit::log_capture::{callbacks, take_messages};
 
 /// The last message logged on this thread, if any (and clears them).
 pub fn last_message() -> String {
     take_messages().pop().map(|(_, m)| m).unwrap_or_default()
-}
-
-pub fn callbacks() -> fmi2CallbackFunctions {
-    INSTALL.call_once(|| {
-        log::set_logger(&RECORDER).expect("one logger");
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
 }
 
 pub fn vr(name: &str) -> u32 {
