@@ -26,7 +26,7 @@ fn busy_inputs(omega: f64) -> Inputs {
 /// |dz_n| / max_n |z_n| and |dz'_n| / max_n |z'_n| (normalized globally, so the small high modes
 /// count at their true size).
 fn distance(a: &RefTire, b: &RefTire) -> f64 {
-    let (sa, sb) = (a.dynamic_state().contact_frame_modes, b.dynamic_state().contact_frame_modes);
+    let (sa, sb): (Vec<_>, Vec<_>) = (a.mode_states().collect(), b.mode_states().collect());
     let disp = |m: &ref_tire::physics::ModeState| C::new(m.a, m.b);
     let rate = |m: &ref_tire::physics::ModeState| C::new(m.a_dot, m.b_dot);
     let mut worst: f64 = 0.0;

@@ -31,7 +31,7 @@ mod fmi_support;
 
 use fmi_support::*;
 use num_complex::Complex64 as C;
-use ref_tire::physics::{TireParameters, modal};
+use ref_tire::physics::{DynamicState, PropagatorKind, RefTire, TireParameters, modal};
 use std::f64::consts::PI;
 
 const STEPS: usize = 10_000_000;
@@ -57,13 +57,13 @@ fn mode_energies(bytes: &[u8]) -> Vec<f64> {
     // The paper's Omega is minus the ISO wheel spin (src/physics/frame.rs).
     let omega = -tire["inputs"]["omega"].as_f64().unwrap();
     let (f, f_t) = (tire["inputs"]["contact_fz"].as_f64().unwrap(), tire["inputs"]["contact_fx"].as_f64().unwrap());
-    // The state is held in the contact frame, y = z e^{-i n theta0} with theta0 = phi0 - Theta.
-    let modes = tire["contact_frame_modes"].as_array().unwrap();
-    modes
-        .iter()
-        .enumerate()
-        .map(|(n, m)| {
-            let field = |name: &str| m[name].as_f64().unwrap();
+    // The rotating-frame state, from a tire restored from the serialized one.
+    let dynamic: DynamicState = serde_json::from_value(tire.clone()).expect("dynamic state");
+    let propagator: PropagatorKind = serde_json::from_value(payload["propagator"].clone()).expect("propagator");
+    let mut restored = RefTire::new(params, propagator).expect("tire");
+    restored.set_dynamic_state(&dynamic).expect("restored");
+    (0..dynamic.held_modes.len())
+        .map(|n| {
             let nf = n as f64;
             let mc = modal::modal_coefficients(&params, n, omega);
             assert_eq!(mc.damping, 0.0, "undamped");
@@ -71,9 +71,8 @@ fn mode_energies(bytes: &[u8]) -> Vec<f64> {
             let kappa = if n == 0 { 0.5 } else { 1.0 } / (PI * params.radius);
             let load = C::from_polar(1.0, nf * params.contact_angle) * kappa * C::new(f_t, nf * f);
             let rotor = C::from_polar(1.0, nf * theta);
-            let to_ring = C::from_polar(1.0, nf * (params.contact_angle - theta));
-            let z = to_ring * C::new(field("a"), field("b"));
-            let z_dot = to_ring * C::new(field("a_dot"), field("b_dot"));
+            let m = restored.mode_state(n);
+            let (z, z_dot) = (C::new(m.a, m.b), C::new(m.a_dot, m.b_dot));
             let u = rotor * z;
             let u_dot = rotor * (z_dot + C::new(0.0, nf * omega) * z);
             mc.mass * u_dot.norm_sqr() / 2.0 + stiffness * (u - load / stiffness).norm_sqr() / 2.0

@@ -15,6 +15,12 @@
 //! ramp columns are stored per unit F_t and per unit f. The contact-point outputs are summed in
 //! the same pass.
 //!
+//! Where the generator of a mode has well separated eigenvalues s_1, s_2 with eigenvectors
+//! (1, nu_1), (1, nu_2), the mode is held in its eigencoordinates instead (a [`Basis`]):
+//! y = q1 + q2, y' = nu_1 q1 + nu_2 q2. The transition is then diagonal,
+//! q_k+ = e^{i n Omega h} e^{s_k h} q_k + (inputs), half the arithmetic of the full 2x2 update.
+//! Block 0 (n = 0, 1, which carry the hub load and the axle outputs) is always held as (y, y').
+//!
 //! Modes are stored [`LANES`] to a block, real and imaginary parts in separate lanes, and the
 //! lanes are computed as SSE2 vectors (`wide::f64x2`, the baseline x86-64 target without
 //! `-C target-cpu`). Padding modes stay at rest.
@@ -27,11 +33,6 @@ type C = Complex64;
 /// Modes per block.
 pub(crate) const LANES: usize = 2;
 type Lane = f64x2;
-
-#[inline(always)]
-fn scale(a: Lane, s: f64) -> Lane {
-    a * f64x2::splat(s)
-}
 
 /// (a_re + i a_im)(b_re + i b_im), lane by lane.
 #[inline(always)]
@@ -46,16 +47,72 @@ fn set_lane(vector: &mut Lane, k: usize, value: f64) {
     *vector = f64x2::from(lanes);
 }
 
-/// y and y' of [`LANES`] modes.
+/// The four numbers of each of [`LANES`] modes: (y, y'), or (q1, q2) in eigencoordinates.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct StateBlock {
-    y_re: Lane,
-    y_im: Lane,
-    u_re: Lane,
-    u_im: Lane,
+    p_re: Lane,
+    p_im: Lane,
+    r_re: Lane,
+    r_im: Lane,
 }
 
-/// (y, y') of every mode.
+/// One mode's eigencoordinates: (y, y') = (1, nu_1) q1 + (1, nu_2) q2 and q_k = rows[k] . (y, y'),
+/// with s_k the eigenvalues of its generator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Eigenbasis {
+    eigenvalues: [C; 2],
+    nu: [C; 2],
+    rows: [[C; 2]; 2],
+}
+
+impl Eigenbasis {
+    /// The basis of eigenvectors (1, nu_k) of eigenvalues s_k; nu_1 != nu_2.
+    pub fn new(eigenvalues: [C; 2], nu: [C; 2]) -> Self {
+        let d = nu[1] - nu[0];
+        let rows = [[nu[1] / d, -1.0 / d], [-nu[0] / d, 1.0 / d]];
+        Self { eigenvalues, nu, rows }
+    }
+
+    fn coordinates_of(&self, y: C, y_dot: C) -> (C, C) {
+        let [q1, q2] = self.rows.map(|row| row[0] * y + row[1] * y_dot);
+        (q1, q2)
+    }
+
+    fn state_of(&self, q1: C, q2: C) -> (C, C) {
+        (q1 + q2, self.nu[0] * q1 + self.nu[1] * q2)
+    }
+}
+
+/// How each mode is held: in eigencoordinates where every mode of its block (other than block
+/// 0) has an [`Eigenbasis`], else as (y, y').
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct Basis {
+    modes: Vec<Option<Eigenbasis>>,
+    diagonal: Vec<bool>,
+}
+
+impl Basis {
+    /// Every mode as (y, y').
+    pub fn plain(modes: usize) -> Self {
+        Self { modes: vec![None; modes], diagonal: vec![false; block_count(modes)] }
+    }
+
+    pub fn new(eigenbases: Vec<Option<Eigenbasis>>) -> Self {
+        let modes = eigenbases.len();
+        let diagonal: Vec<bool> = (0..block_count(modes))
+            .map(|b| b > 0 && (b * LANES..((b + 1) * LANES).min(modes)).all(|n| eigenbases[n].is_some()))
+            .collect();
+        let held = eigenbases.into_iter().enumerate().map(|(n, e)| e.filter(|_| diagonal[n / LANES])).collect();
+        Self { modes: held, diagonal }
+    }
+
+    /// The eigenbasis mode n is held in, if it is held in one.
+    pub fn mode(&self, n: usize) -> Option<&Eigenbasis> {
+        self.modes[n].as_ref()
+    }
+}
+
+/// The state of every mode, as held in a [`Basis`].
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct ModalState {
     blocks: Vec<StateBlock>,
@@ -76,23 +133,48 @@ impl ModalState {
         self.modes
     }
 
-    pub fn y(&self, n: usize) -> C {
+    /// Mode n's two complex numbers as held.
+    pub fn held(&self, n: usize) -> (C, C) {
         let (b, k) = (&self.blocks[n / LANES], n % LANES);
-        C::new(b.y_re.to_array()[k], b.y_im.to_array()[k])
+        let lane = |x: Lane| x.to_array()[k];
+        (C::new(lane(b.p_re), lane(b.p_im)), C::new(lane(b.r_re), lane(b.r_im)))
     }
 
-    pub fn y_dot(&self, n: usize) -> C {
-        let (b, k) = (&self.blocks[n / LANES], n % LANES);
-        C::new(b.u_re.to_array()[k], b.u_im.to_array()[k])
-    }
-
-    pub fn set(&mut self, n: usize, y: C, y_dot: C) {
+    pub fn set_held(&mut self, n: usize, p: C, r: C) {
         assert!(n < self.modes, "mode {n} of {}", self.modes);
         let (b, k) = (&mut self.blocks[n / LANES], n % LANES);
-        set_lane(&mut b.y_re, k, y.re);
-        set_lane(&mut b.y_im, k, y.im);
-        set_lane(&mut b.u_re, k, y_dot.re);
-        set_lane(&mut b.u_im, k, y_dot.im);
+        set_lane(&mut b.p_re, k, p.re);
+        set_lane(&mut b.p_im, k, p.im);
+        set_lane(&mut b.r_re, k, r.re);
+        set_lane(&mut b.r_im, k, r.im);
+    }
+
+    /// (y, y') of mode n.
+    pub fn get(&self, n: usize, basis: &Basis) -> (C, C) {
+        let (p, r) = self.held(n);
+        basis.mode(n).map_or((p, r), |e| e.state_of(p, r))
+    }
+
+    /// y of mode n.
+    pub fn y(&self, n: usize, basis: &Basis) -> C {
+        let (p, r) = self.held(n);
+        if basis.mode(n).is_some() { p + r } else { p }
+    }
+
+    pub fn set(&mut self, n: usize, y: C, y_dot: C, basis: &Basis) {
+        let (p, r) = basis.mode(n).map_or((y, y_dot), |e| e.coordinates_of(y, y_dot));
+        self.set_held(n, p, r);
+    }
+
+    /// Re-expresses the state held in `from` in `to`.
+    pub fn rebase(&mut self, from: &Basis, to: &Basis) {
+        if from == to {
+            return;
+        }
+        for n in 0..self.modes {
+            let (y, y_dot) = self.get(n, from);
+            self.set(n, y, y_dot, to);
+        }
     }
 
     pub fn fill_zero(&mut self) {
@@ -100,13 +182,14 @@ impl ModalState {
     }
 }
 
-/// The response of (y, y') to one input, per unit of it: Re and Im in y, then in y'.
+/// The response of a state block to one input, per unit of it, lane by lane.
 type InputColumn = [Lane; 4];
 
 /// The step coefficients of [`LANES`] modes.
 #[derive(Clone, Copy, Debug, Default)]
 struct StepBlock {
-    /// e^{i n Omega h} T: re and im of T00, T01, T10, T11.
+    /// e^{i n Omega h} T: re and im of T00, T01, T10, T11; in eigencoordinates re and im of
+    /// e^{i n Omega h} e^{s_1 h} and e^{i n Omega h} e^{s_2 h}, then zeros.
     transition: [Lane; 8],
     tangential_hold: InputColumn,
     radial_hold: InputColumn,
@@ -128,8 +211,8 @@ pub(crate) struct StepTable {
     hub_ramp: [C; 2],
 }
 
-fn set_column(column: &mut InputColumn, k: usize, to_y: C, to_y_dot: C) {
-    for (lane, value) in column.iter_mut().zip([to_y.re, to_y.im, to_y_dot.re, to_y_dot.im]) {
+fn set_column(column: &mut InputColumn, k: usize, to_p: C, to_r: C) {
+    for (lane, value) in column.iter_mut().zip([to_p.re, to_p.im, to_r.re, to_r.im]) {
         set_lane(lane, k, value);
     }
 }
@@ -145,35 +228,56 @@ impl StepTable {
         }
     }
 
-    /// Mode n's entries: `rotation` = e^{i n Omega h}; `tangential` and `radial` are the modal
-    /// loads per unit F_t and per unit f (kappa_n and i kappa_n n).
-    pub fn set(&mut self, n: usize, step: &super::propagator::ModeStep, rotation: C, tangential: C, radial: C) {
+    /// Mode n's entries for a step h, held as `basis` says: `rotation` = n Omega h;
+    /// `tangential` and `radial` are the modal loads per unit F_t and per unit f (kappa_n and
+    /// i kappa_n n).
+    pub fn set(
+        &mut self,
+        n: usize,
+        (step, h): (&super::propagator::ModeStep, f64),
+        basis: &Basis,
+        rotation: f64,
+        tangential: C,
+        radial: C,
+    ) {
         let (b, k) = (n / LANES, n % LANES);
         let block = &mut self.blocks[b];
-        for (entry, value) in [(0, 0), (0, 1), (1, 0), (1, 1)].into_iter().enumerate() {
-            let t = rotation * step.transition[value];
+        let eigen = basis.mode(n);
+        let entries: [C; 4] = match eigen {
+            // e^{i n Omega h} e^{s h} with one rounding of the phase.
+            Some(e) => {
+                let [mu1, mu2] = e.eigenvalues.map(|s| C::from_polar((s.re * h).exp(), s.im * h + rotation));
+                [mu1, mu2, C::new(0.0, 0.0), C::new(0.0, 0.0)]
+            }
+            None => {
+                let rotor = C::from_polar(1.0, rotation);
+                [(0, 0), (0, 1), (1, 0), (1, 1)].map(|entry| rotor * step.transition[entry])
+            }
+        };
+        for (entry, t) in entries.into_iter().enumerate() {
             set_lane(&mut block.transition[2 * entry], k, t.re);
             set_lane(&mut block.transition[2 * entry + 1], k, t.im);
         }
-        let (hold, ramp) = (&step.hold, &step.ramp);
-        set_column(&mut block.tangential_hold, k, hold[0] * tangential, hold[1] * tangential);
-        set_column(&mut block.radial_hold, k, hold[0] * radial, hold[1] * radial);
+        let held = |v: &nalgebra::Vector2<C>| eigen.map_or((v[0], v[1]), |e| e.coordinates_of(v[0], v[1]));
+        let (hold, ramp) = (held(&step.hold), held(&step.ramp));
+        set_column(&mut block.tangential_hold, k, hold.0 * tangential, hold.1 * tangential);
+        set_column(&mut block.radial_hold, k, hold.0 * radial, hold.1 * radial);
         let ramp_block = &mut self.ramps[b];
-        set_column(&mut ramp_block.tangential, k, ramp[0] * tangential, ramp[1] * tangential);
-        set_column(&mut ramp_block.radial, k, ramp[0] * radial, ramp[1] * radial);
+        set_column(&mut ramp_block.tangential, k, ramp.0 * tangential, ramp.1 * tangential);
+        set_column(&mut ramp_block.radial, k, ramp.0 * radial, ramp.1 * radial);
         if n == 1 {
-            self.hub_hold = [hold[0], hold[1]];
-            self.hub_ramp = [ramp[0], ramp[1]];
+            assert!(eigen.is_none(), "block 0 is held as (y, y')");
+            self.hub_hold = [step.hold[0], step.hold[1]];
+            self.hub_ramp = [step.ramp[0], step.ramp[1]];
         }
     }
 }
 
 /// Contact-point output weights of [`LANES`] modes: w = sum w_y Im y, v = sum Re y,
-/// dw = sum (d_re Re y + d_im Im y + d'_re Re y' + d'_im Im y').
+/// dw = sum (d_0 p_re + d_1 p_im + d_2 r_re + d_3 r_im) over the held lanes.
 #[derive(Clone, Copy, Debug, Default)]
 struct OutputBlock {
     w_y: Lane,
-    /// d_re, d_im, d'_re, d'_im.
     dw: [Lane; 4],
 }
 
@@ -189,14 +293,24 @@ impl OutputTable {
     }
 
     /// Mode n with dz/dt = rate_y z + rate_y_dot z' (row 0 of its generator) at ring speed
-    /// `omega`: w = -n Im y, dw = -n Im(rate_y y + rate_y_dot y' + i n Omega y).
-    pub fn set(&mut self, n: usize, rate_y: C, rate_y_dot: C, omega: f64) {
+    /// `omega`, held as `basis` says: w = -n Im y, dw = -n Im(rate_y y + rate_y_dot y' + i n Omega y).
+    pub fn set(&mut self, n: usize, rate_y: C, rate_y_dot: C, omega: f64, basis: &Basis) {
         let (block, k, nf) = (&mut self.blocks[n / LANES], n % LANES, n as f64);
         set_lane(&mut block.w_y, k, -nf);
-        set_lane(&mut block.dw[0], k, -nf * (rate_y.im + nf * omega));
-        set_lane(&mut block.dw[1], k, -nf * rate_y.re);
-        set_lane(&mut block.dw[2], k, -nf * rate_y_dot.im);
-        set_lane(&mut block.dw[3], k, -nf * rate_y_dot.re);
+        // dw on (Re y, Im y, Re y', Im y').
+        let d = [-nf * (rate_y.im + nf * omega), -nf * rate_y.re, -nf * rate_y_dot.im, -nf * rate_y_dot.re];
+        let held = match basis.mode(n) {
+            // Re y = Re q1 + Re q2, Im y = Im q1 + Im q2, y' = nu_1 q1 + nu_2 q2.
+            Some(e) => {
+                let on = |nu: C| [d[0] + d[2] * nu.re + d[3] * nu.im, d[1] - d[2] * nu.im + d[3] * nu.re];
+                let ([a, b], [c, e]) = (on(e.nu[0]), on(e.nu[1]));
+                [a, b, c, e]
+            }
+            None => d,
+        };
+        for (lane, value) in block.dw.iter_mut().zip(held) {
+            set_lane(lane, k, value);
+        }
     }
 }
 
@@ -212,9 +326,9 @@ pub(crate) struct StepLoads {
     pub hub_change: C,
 }
 
-/// Contact-point outputs, and `finite`: false if a new state value is not finite (y' is checked
-/// directly; y through w and v, since each Im y_n enters w with weight -n, 0 * NaN included, and
-/// each Re y_n enters v) or if w or v overflows.
+/// Contact-point outputs, and `finite`: false if a new state value is not finite or an output
+/// overflows. Every held lane enters dw with a finite weight (0 * NaN and 0 * inf are NaN), and
+/// dw is checked, so no separate check of the state is needed.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct StepSums {
     pub w: f64,
@@ -232,10 +346,15 @@ struct Accumulators {
 
 impl Accumulators {
     #[inline(always)]
-    fn add(&mut self, s: &StateBlock, o: &OutputBlock) {
-        self.w += o.w_y * s.y_im;
-        self.v += s.y_re;
-        self.dw += (o.dw[0] * s.y_re + o.dw[1] * s.y_im) + (o.dw[2] * s.u_re + o.dw[3] * s.u_im);
+    fn add<const DIAGONAL: bool>(&mut self, s: &StateBlock, o: &OutputBlock) {
+        if DIAGONAL {
+            self.w += o.w_y * (s.p_im + s.r_im);
+            self.v += s.p_re + s.r_re;
+        } else {
+            self.w += o.w_y * s.p_im;
+            self.v += s.p_re;
+        }
+        self.dw += (o.dw[0] * s.p_re + o.dw[1] * s.p_im) + (o.dw[2] * s.r_re + o.dw[3] * s.r_im);
     }
 
     fn total(&self) -> (f64, f64, f64) {
@@ -248,10 +367,10 @@ impl Accumulators {
 #[inline(always)]
 fn add_input(s: &mut StateBlock, column: &InputColumn, input: f64) {
     let input = f64x2::splat(input);
-    s.y_re += column[0] * input;
-    s.y_im += column[1] * input;
-    s.u_re += column[2] * input;
-    s.u_im += column[3] * input;
+    s.p_re += column[0] * input;
+    s.p_im += column[1] * input;
+    s.r_re += column[2] * input;
+    s.r_im += column[3] * input;
 }
 
 /// One step of every mode from `state` into `next`, with the contact-point outputs of `next`.
@@ -259,53 +378,75 @@ fn add_input(s: &mut StateBlock, column: &InputColumn, input: f64) {
 pub(crate) fn advance(
     state: &ModalState,
     next: &mut ModalState,
-    table: &StepTable,
-    outputs: &OutputTable,
+    (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
 ) -> StepSums {
     if loads.tangential_change != 0.0 || loads.radial_change != 0.0 || loads.hub_change != C::new(0.0, 0.0) {
-        advance_modes::<true>(state, next, table, outputs, loads)
+        advance_modes::<true>(state, next, (table, outputs, basis), loads)
     } else {
-        advance_modes::<false>(state, next, table, outputs, loads)
+        advance_modes::<false>(state, next, (table, outputs, basis), loads)
     }
 }
 
-/// [`advance`], with the ramp terms compiled in or out. Non-finite rates are caught by summing
-/// x * 0 (NaN exactly for NaN and infinite x) in the same pass.
+/// One block's step (without the hub load), with the ramp terms compiled in or out.
+#[inline(always)]
+fn step_block<const DIAGONAL: bool, const RAMP: bool>(
+    s: &StateBlock,
+    step: &StepBlock,
+    ramp: &RampBlock,
+    loads: &StepLoads,
+) -> StateBlock {
+    let t = &step.transition;
+    let mut n = if DIAGONAL {
+        let (p_re, p_im) = cmul(t[0], t[1], s.p_re, s.p_im);
+        let (r_re, r_im) = cmul(t[2], t[3], s.r_re, s.r_im);
+        StateBlock { p_re, p_im, r_re, r_im }
+    } else {
+        let (a_re, a_im) = cmul(t[0], t[1], s.p_re, s.p_im);
+        let (b_re, b_im) = cmul(t[2], t[3], s.r_re, s.r_im);
+        let (c_re, c_im) = cmul(t[4], t[5], s.p_re, s.p_im);
+        let (d_re, d_im) = cmul(t[6], t[7], s.r_re, s.r_im);
+        StateBlock { p_re: a_re + b_re, p_im: a_im + b_im, r_re: c_re + d_re, r_im: c_im + d_im }
+    };
+    add_input(&mut n, &step.tangential_hold, loads.tangential);
+    add_input(&mut n, &step.radial_hold, loads.radial);
+    if RAMP {
+        add_input(&mut n, &ramp.tangential, loads.tangential_change);
+        add_input(&mut n, &ramp.radial, loads.radial_change);
+    }
+    n
+}
+
+/// [`advance`], with the ramp terms compiled in or out.
 fn advance_modes<const RAMP: bool>(
     state: &ModalState,
     next: &mut ModalState,
-    table: &StepTable,
-    outputs: &OutputTable,
+    (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
 ) -> StepSums {
     let count = state.blocks.len();
     let (old, new) = (&state.blocks[..count], &mut next.blocks[..count]);
     let (steps, ramps, weights) = (&table.blocks[..count], &table.ramps[..count], &outputs.blocks[..count]);
+    let diagonal = &basis.diagonal[..count];
     let mut sums = Accumulators::default();
-    let mut check = f64x2::ZERO;
-    for b in 0..count {
-        let (s, t) = (&old[b], &steps[b].transition);
-        let (a_re, a_im) = cmul(t[0], t[1], s.y_re, s.y_im);
-        let (b_re, b_im) = cmul(t[2], t[3], s.u_re, s.u_im);
-        let (c_re, c_im) = cmul(t[4], t[5], s.y_re, s.y_im);
-        let (d_re, d_im) = cmul(t[6], t[7], s.u_re, s.u_im);
-        let mut n = StateBlock { y_re: a_re + b_re, y_im: a_im + b_im, u_re: c_re + d_re, u_im: c_im + d_im };
-        add_input(&mut n, &steps[b].tangential_hold, loads.tangential);
-        add_input(&mut n, &steps[b].radial_hold, loads.radial);
-        if RAMP {
-            add_input(&mut n, &ramps[b].tangential, loads.tangential_change);
-            add_input(&mut n, &ramps[b].radial, loads.radial_change);
+    // Block 0: modes 0 and 1, held as (y, y'), with the hub load.
+    let mut first = step_block::<false, RAMP>(&old[0], &steps[0], &ramps[0], loads);
+    add_hub_load(&mut first, table, loads, RAMP);
+    sums.add::<false>(&first, &weights[0]);
+    new[0] = first;
+    for b in 1..count {
+        if diagonal[b] {
+            let n = step_block::<true, RAMP>(&old[b], &steps[b], &ramps[b], loads);
+            sums.add::<true>(&n, &weights[b]);
+            new[b] = n;
+        } else {
+            let n = step_block::<false, RAMP>(&old[b], &steps[b], &ramps[b], loads);
+            sums.add::<false>(&n, &weights[b]);
+            new[b] = n;
         }
-        if b == 0 {
-            add_hub_load(&mut n, table, loads, RAMP);
-        }
-        check += scale(n.u_re, 0.0) + scale(n.u_im, 0.0);
-        sums.add(&n, &weights[b]);
-        new[b] = n;
     }
     let (w, v, dw) = sums.total();
-    StepSums { w, v, dw, finite: check.to_array().iter().sum::<f64>() == 0.0 && w.is_finite() && v.is_finite() }
+    StepSums { w, v, dw, finite: w.is_finite() && v.is_finite() && dw.is_finite() }
 }
 
 /// The hub-acceleration load on mode n = 1 (lane 1 of block 0).
@@ -318,38 +459,42 @@ fn add_hub_load(block: &mut StateBlock, table: &StepTable, loads: &StepLoads, ra
         y_dot += table.hub_ramp[1] * loads.hub_change;
     }
     let lane_1 = |value: f64| f64x2::from([0.0, value]);
-    block.y_re += lane_1(y.re);
-    block.y_im += lane_1(y.im);
-    block.u_re += lane_1(y_dot.re);
-    block.u_im += lane_1(y_dot.im);
+    block.p_re += lane_1(y.re);
+    block.p_im += lane_1(y.im);
+    block.r_re += lane_1(y_dot.re);
+    block.r_im += lane_1(y_dot.im);
 }
 
 /// The contact-point outputs (w, v, dw) of a state, summed as [`advance`] sums them.
-pub(crate) fn contact_sums(state: &ModalState, outputs: &OutputTable) -> (f64, f64, f64) {
+pub(crate) fn contact_sums(state: &ModalState, outputs: &OutputTable, basis: &Basis) -> (f64, f64, f64) {
     let mut sums = Accumulators::default();
-    for (s, o) in state.blocks.iter().zip(&outputs.blocks) {
-        sums.add(s, o);
+    for ((s, o), &diagonal) in state.blocks.iter().zip(&outputs.blocks).zip(&basis.diagonal) {
+        if diagonal {
+            sums.add::<true>(s, o);
+        } else {
+            sums.add::<false>(s, o);
+        }
     }
     sums.total()
 }
 
 /// -sum n Im(y_n rotor^n): the radial displacement where rotor = e^{i (phi0 - angle)}, by Horner's
 /// rule on the polynomial with coefficients n y_n.
-pub(crate) fn radial_displacement(state: &ModalState, rotor: C) -> f64 {
+pub(crate) fn radial_displacement(state: &ModalState, basis: &Basis, rotor: C) -> f64 {
     let mut sum = C::new(0.0, 0.0);
     for n in (1..state.len()).rev() {
-        sum = sum * rotor + state.y(n) * n as f64;
+        sum = sum * rotor + state.y(n, basis) * n as f64;
     }
     -(sum * rotor).im
 }
 
 /// [`radial_displacement`] for up to [`PROFILE_CHUNK`] rotors at once: the Horner chains of the
 /// angles are interleaved, so that they do not wait on each other.
-pub(crate) fn radial_displacements(state: &ModalState, rotors: &[C], out: &mut [f64]) {
+pub(crate) fn radial_displacements(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
     for (rotors, out) in rotors.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
         let mut sums = [C::new(0.0, 0.0); PROFILE_CHUNK];
         for n in (1..state.len()).rev() {
-            let coefficient = state.y(n) * n as f64;
+            let coefficient = state.y(n, basis) * n as f64;
             for (sum, rotor) in sums.iter_mut().zip(rotors) {
                 *sum = *sum * rotor + coefficient;
             }
@@ -367,63 +512,94 @@ pub(crate) const PROFILE_CHUNK: usize = 8;
 mod tests {
     use super::*;
 
-    /// A table whose step copies the state, with zero inputs and unit output weights.
-    fn identity(modes: usize) -> (StepTable, OutputTable) {
+    /// A table whose step copies the state, with zero inputs and unit output weights, held in
+    /// a plain basis or (blocks after the first) in a made-up eigenbasis.
+    fn identity(modes: usize, eigen: bool) -> (StepTable, OutputTable, Basis) {
+        let made_up = Eigenbasis::new([C::new(0.0, 0.0); 2], [C::new(-0.5, 2.0), C::new(-0.5, -3.0)]);
+        let basis = if eigen { Basis::new(vec![Some(made_up); modes]) } else { Basis::plain(modes) };
         let mut table = StepTable::zeros(modes);
         let mut outputs = OutputTable::zeros(modes);
-        for b in &mut table.blocks {
-            b.transition[0] = f64x2::splat(1.0);
-            b.transition[6] = f64x2::splat(1.0);
+        for (b, block) in table.blocks.iter_mut().enumerate() {
+            block.transition[0] = f64x2::splat(1.0);
+            block.transition[if basis.diagonal[b] { 2 } else { 6 }] = f64x2::splat(1.0);
         }
         for n in 0..modes {
-            outputs.set(n, C::new(0.0, 0.0), C::new(1.0, 0.0), 0.0);
+            outputs.set(n, C::new(0.0, 0.0), C::new(1.0, 0.0), 0.0, &basis);
         }
-        (table, outputs)
+        (table, outputs, basis)
+    }
+
+    #[test]
+    fn eigencoordinates_invert() {
+        // rows are the inverse of [[1, 1], [nu_1, nu_2]] (to rounding).
+        let (_, _, basis) = identity(4, true);
+        let e = basis.mode(2).unwrap();
+        let (y, y_dot) = (C::new(0.3, -1.2), C::new(40.0, 7.0));
+        let (q1, q2) = e.coordinates_of(y, y_dot);
+        let (y2, y_dot2) = e.state_of(q1, q2);
+        assert!((y2 - y).norm() < 1e-14 && (y_dot2 - y_dot).norm() < 1e-13, "{y2} {y_dot2}");
+        assert!(basis.mode(1).is_none(), "block 0 stays plain");
     }
 
     #[test]
     fn non_finite_values_are_caught_in_every_component() {
-        for modes in [1, 2, 3, 7, 31] {
-            let (table, outputs) = identity(modes);
-            for bad in 0..modes {
-                for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                    for component in 0..4 {
-                        let mut state = ModalState::zeros(modes);
-                        let mut parts = [0.0; 4];
-                        parts[component] = value;
-                        state.set(bad, C::new(parts[0], parts[1]), C::new(parts[2], parts[3]));
-                        let mut next = ModalState::zeros(modes);
-                        let sums = advance(&state, &mut next, &table, &outputs, &StepLoads::default());
-                        assert!(!sums.finite, "modes {modes}, mode {bad}, component {component}: {value}");
+        for eigen in [false, true] {
+            for modes in [1, 2, 3, 7, 31] {
+                let (table, outputs, basis) = identity(modes, eigen);
+                for bad in 0..modes {
+                    for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                        for component in 0..4 {
+                            let mut state = ModalState::zeros(modes);
+                            let mut parts = [0.0; 4];
+                            parts[component] = value;
+                            state.set_held(bad, C::new(parts[0], parts[1]), C::new(parts[2], parts[3]));
+                            let mut next = ModalState::zeros(modes);
+                            let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+                            assert!(!sums.finite, "modes {modes}, mode {bad}, component {component}: {value}");
+                        }
                     }
                 }
+                let mut state = ModalState::zeros(modes);
+                for n in 0..modes {
+                    state.set_held(n, C::new(1e300, -1e300), C::new(-1e300, 1e300));
+                }
+                let mut next = ModalState::zeros(modes);
+                let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+                // Large but finite lanes whose weighted sums cancel are accepted.
+                if !eigen {
+                    assert!(sums.finite);
+                }
+                assert_eq!(next, state);
             }
-            let mut state = ModalState::zeros(modes);
-            for n in 0..modes {
-                state.set(n, C::new(1e300, -1e300), C::new(-1e300, 1e300));
-            }
-            let mut next = ModalState::zeros(modes);
-            assert!(advance(&state, &mut next, &table, &outputs, &StepLoads::default()).finite);
-            assert_eq!(next, state);
         }
     }
 
     #[test]
     fn step_sums_equal_the_sums_of_the_new_state() {
         // The fused sums and contact_sums add in the same order: equal to the bit.
-        let modes = 31;
-        let (table, mut outputs) = identity(modes);
-        let mut state = ModalState::zeros(modes);
-        for n in 0..modes {
-            let x = n as f64;
-            state.set(n, C::new(x.sin(), x.cos()), C::new((2.0 * x).cos(), 0.3 * x));
-            outputs.set(n, C::new(-x, 0.5), C::new(1.0, 0.1 * x), 200.0);
+        for eigen in [false, true] {
+            let modes = 31;
+            let (table, mut outputs, basis) = identity(modes, eigen);
+            let mut state = ModalState::zeros(modes);
+            for n in 0..modes {
+                let x = n as f64;
+                state.set(n, C::new(x.sin(), x.cos()), C::new((2.0 * x).cos(), 0.3 * x), &basis);
+                outputs.set(n, C::new(-x, 0.5), C::new(1.0, 0.1 * x), 200.0, &basis);
+            }
+            let mut next = ModalState::zeros(modes);
+            let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+            assert_eq!((sums.w, sums.v, sums.dw), contact_sums(&next, &outputs, &basis));
+            // Against the sums of (y, y') directly (rounding of the basis change, ~1e-13 of 30).
+            let direct_w: f64 = (0..modes).map(|n| -(n as f64) * state.y(n, &basis).im).sum();
+            let direct_dw: f64 = (0..modes)
+                .map(|n| {
+                    let (x, (y, y_dot)) = (n as f64, state.get(n, &basis));
+                    -x * (C::new(-x, 0.5) * y + C::new(1.0, 0.1 * x) * y_dot + C::new(0.0, x * 200.0) * y).im
+                })
+                .sum();
+            assert!((sums.w - direct_w).abs() < 1e-12 * direct_w.abs().max(1.0), "{eigen}");
+            assert!((sums.dw - direct_dw).abs() < 1e-12 * direct_dw.abs().max(1.0), "{eigen}: {} {direct_dw}", sums.dw);
         }
-        let mut next = ModalState::zeros(modes);
-        let sums = advance(&state, &mut next, &table, &outputs, &StepLoads::default());
-        assert_eq!((sums.w, sums.v, sums.dw), contact_sums(&next, &outputs));
-        let direct_w: f64 = (0..modes).map(|n| -(n as f64) * state.y(n).im).sum();
-        assert!((sums.w - direct_w).abs() < 1e-12 * direct_w.abs().max(1.0));
     }
 
     #[test]
@@ -431,24 +607,25 @@ mod tests {
         // 500 modes of unit size: the two orders of summation agree to rounding (~1e-10 of the
         // sum of |n y_n| = 1.25e5).
         let modes = 501;
+        let basis = Basis::plain(modes);
         let mut state = ModalState::zeros(modes);
         for n in 0..modes {
-            state.set(n, C::new((0.37 * n as f64).cos(), (0.91 * n as f64).sin()), C::new(0.0, 0.0));
+            state.set(n, C::new((0.37 * n as f64).cos(), (0.91 * n as f64).sin()), C::new(0.0, 0.0), &basis);
         }
         for angle in [0.0, 0.3, 2.0, -1.1] {
             let rotor = C::from_polar(1.0, angle);
             let direct: f64 =
-                (0..modes).map(|n| -(state.y(n) * C::from_polar(1.0, angle * n as f64)).im * n as f64).sum();
-            let horner = radial_displacement(&state, rotor);
+                (0..modes).map(|n| -(state.y(n, &basis) * C::from_polar(1.0, angle * n as f64)).im * n as f64).sum();
+            let horner = radial_displacement(&state, &basis, rotor);
             assert!((horner - direct).abs() < 1e-8, "angle {angle}: {horner} vs {direct}");
         }
         // The interleaved chains do the same arithmetic per angle: equal to the bit, for a count
         // of angles that is not a multiple of the chunk.
         let rotors: Vec<C> = (0..19).map(|k| C::from_polar(1.0, 0.1 + 0.3 * k as f64)).collect();
         let mut batch = vec![0.0; rotors.len()];
-        radial_displacements(&state, &rotors, &mut batch);
+        radial_displacements(&state, &basis, &rotors, &mut batch);
         for (w, rotor) in batch.iter().zip(&rotors) {
-            assert_eq!(*w, radial_displacement(&state, *rotor));
+            assert_eq!(*w, radial_displacement(&state, &basis, *rotor));
         }
     }
 }

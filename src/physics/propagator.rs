@@ -150,6 +150,15 @@ impl ModeModel {
         self.spectral.map(|s| s.eigenvalues)
     }
 
+    /// nu_1, nu_2 of the generator's eigenvectors (1, nu_k), where they are separated by at least
+    /// a tenth of the larger (the eigencoordinates then lose at most about one digit).
+    pub fn eigenvectors(&self) -> Option<[C; 2]> {
+        let spectral = self.spectral.as_ref()?;
+        let nu = spectral.projectors.map(|p| p[(1, 1)] / p[(0, 1)]);
+        let separated = (nu[0] - nu[1]).norm() >= 0.1 * nu[0].norm().max(nu[1].norm());
+        (separated && nu.iter().all(|x| x.is_finite())).then_some(nu)
+    }
+
     /// m_n of this mode.
     pub fn mass(&self) -> f64 {
         self.mass

@@ -2,8 +2,8 @@
 
 use super::frame::{self, AxleLoad, Inputs};
 use super::kernel::{
-    ModalState, OutputTable, PROFILE_CHUNK, StepLoads, StepTable, advance, contact_sums, radial_displacement,
-    radial_displacements,
+    Basis, Eigenbasis, ModalState, OutputTable, PROFILE_CHUNK, StepLoads, StepTable, advance, contact_sums,
+    radial_displacement, radial_displacements,
 };
 use super::modal::{critical_speed, modal_coefficients};
 use super::params::{ParameterError, TireParameters};
@@ -48,10 +48,12 @@ pub struct DynamicState {
     pub ring_speed: f64,
     pub inputs: Inputs,
     pub input_rates: Inputs,
-    /// Modes n = 0..=N in the contact frame: a + i b and its rate, each times e^{-i n theta0}
-    /// (theta0 = phi0 - ring_angle), as the tire holds them. [`RefTire::mode_state`] gives the
-    /// rotating-frame values.
-    pub contact_frame_modes: Vec<ModeState>,
+    /// Modes n = 0..=N exactly as the tire holds them, four numbers each: in the contact frame
+    /// y = (a + i b) e^{-i n theta0} (theta0 = phi0 - ring_angle) and y', as [re y, im y, re y',
+    /// im y'], or, for most modes, the eigencoordinates [re q1, im q1, re q2, im q2] of y and y'
+    /// at `ring_speed` (see the kernel). They mean something only to a tire with the same
+    /// parameters and propagator; [`RefTire::mode_state`] gives the rotating-frame values.
+    pub held_modes: Vec<[f64; 4]>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -124,6 +126,8 @@ pub struct RefTire {
     steps_key: Option<(f64, f64)>,
     /// Contact-point output weights at the ring speed of `models`.
     output_weights: OutputTable,
+    /// How `state` holds each mode, from `models`.
+    basis: Basis,
     /// Modal load per unit F_t and per unit f: kappa_n and i kappa_n n.
     tangential_gains: Vec<C>,
     radial_gains: Vec<C>,
@@ -131,6 +135,8 @@ pub struct RefTire {
     /// the rotating-frame state of Eq. 11 and theta0 = phi0 - Theta (see [`super::kernel`]).
     state: ModalState,
     next: ModalState,
+    /// The state as held before a step that changed the basis, to put back if it is refused.
+    before_rebase: ModalState,
     /// The outputs of the current state.
     contact: ContactDeformation,
     axle: AxleLoad,
@@ -151,6 +157,10 @@ pub struct RefTire {
 
 /// theta mod 2 pi in [0, 2 pi): rem_euclid alone can round a tiny negative angle up to 2 pi.
 fn wrap_angle(theta: f64) -> f64 {
+    // The common case, without the division (rem_euclid is the identity there).
+    if (0.0..TAU).contains(&theta) {
+        return theta;
+    }
     let wrapped = theta.rem_euclid(TAU);
     if wrapped < TAU { wrapped } else { 0.0 }
 }
@@ -176,10 +186,12 @@ impl RefTire {
             steps: StepTable::zeros(count),
             steps_key: None,
             output_weights: OutputTable::zeros(count),
+            basis: Basis::plain(count),
             tangential_gains: (0..count).map(|n| C::new(projection(n), 0.0)).collect(),
             radial_gains: (0..count).map(|n| C::new(0.0, projection(n) * n as f64)).collect(),
             state: ModalState::zeros(count),
             next: ModalState::zeros(count),
+            before_rebase: ModalState::zeros(count),
             contact: ContactDeformation::default(),
             axle: AxleLoad::default(),
             time: 0.0,
@@ -251,14 +263,29 @@ impl RefTire {
         self.critical_speed().is_some_and(|w| self.inputs.omega.abs() > w)
     }
 
+    /// Builds the models, the basis and the output weights for `omega_paper`, and re-expresses
+    /// the state in the new basis.
     fn rebuild_models(&mut self, omega_paper: f64) {
+        self.rebuild_models_holding(omega_paper, true);
+    }
+
+    /// [`Self::rebuild_models`], with eigencoordinates where possible or with none.
+    fn rebuild_models_holding(&mut self, omega_paper: f64, eigencoordinates: bool) {
         self.models.clear();
         for n in 0..=self.params.modes {
             let mc = modal_coefficients(&self.params, n, omega_paper);
-            let model = ModeModel::new(&mc, self.kind);
+            self.models.push(ModeModel::new(&mc, self.kind));
+        }
+        let eigenbases = self
+            .models
+            .iter()
+            .map(|m| Some(Eigenbasis::new(m.eigenvalues()?, m.eigenvectors()?)).filter(|_| eigencoordinates));
+        let basis = Basis::new(eigenbases.collect());
+        self.state.rebase(&self.basis, &basis);
+        self.basis = basis;
+        for (n, model) in self.models.iter().enumerate() {
             let g = model.generator();
-            self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper);
-            self.models.push(model);
+            self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper, &self.basis);
         }
         self.models_omega = omega_paper;
         self.steps_key = None;
@@ -274,9 +301,9 @@ impl RefTire {
             return;
         }
         for (n, model) in self.models.iter().enumerate() {
-            let rotation = C::from_polar(1.0, n as f64 * omega_paper * h);
+            let rotation = n as f64 * omega_paper * h;
             let (tangential, radial) = (self.tangential_gains[n], self.radial_gains[n]);
-            self.steps.set(n, &model.step(n, omega_paper, h), rotation, tangential, radial);
+            self.steps.set(n, (&model.step(n, omega_paper, h), h), &self.basis, rotation, tangential, radial);
         }
         self.steps_key = Some((h, omega_paper));
     }
@@ -296,6 +323,10 @@ impl RefTire {
         check_finite(&end_inputs)?;
         let start = frame::to_paper(&self.inputs);
         let end = frame::to_paper(&end_inputs);
+        let rebased = self.models_omega.to_bits() != start.omega.to_bits();
+        if rebased {
+            self.before_rebase.clone_from(&self.state);
+        }
         self.prepare_step(h, start.omega);
         let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
         let loads = StepLoads {
@@ -306,7 +337,8 @@ impl RefTire {
             hub: self.hub_load(start.hub_acceleration),
             hub_change: self.hub_load(end.hub_acceleration - start.hub_acceleration),
         };
-        let sums = advance(&self.state, &mut self.next, &self.steps, &self.output_weights, &loads);
+        let tables = (&self.steps, &self.output_weights, &self.basis);
+        let sums = advance(&self.state, &mut self.next, tables, &loads);
         let refused = if sums.finite {
             let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
             let axle = self.axle_load_of(&self.next);
@@ -323,8 +355,12 @@ impl RefTire {
             Some(TireError::Diverged { time: self.time })
         };
         if let Some(error) = refused {
-            // The outputs use the models of the state's ring speed: put them back.
+            // The outputs use the models of the state's ring speed: put them back, and the
+            // state exactly as it was held (not as rebased twice).
             self.sync_models();
+            if rebased {
+                std::mem::swap(&mut self.state, &mut self.before_rebase);
+            }
             return Err(error);
         }
         std::mem::swap(&mut self.state, &mut self.next);
@@ -365,7 +401,7 @@ impl RefTire {
             states.push(state);
         }
         for (n, s) in states.into_iter().enumerate() {
-            self.state.set(n, s[0], s[1]);
+            self.state.set(n, s[0], s[1], &self.basis);
         }
         self.ring_speed = loads.omega;
         self.refresh_outputs();
@@ -381,9 +417,10 @@ impl RefTire {
     fn axle_load_of(&self, state: &ModalState) -> AxleLoad {
         let r = self.params.radius;
         // Rotating frame to fixed: times e^{i Theta} = e^{i phi0} e^{-i theta0}.
-        let (y1, y1_dot) = (state.y(1), state.y_dot(1));
+        let (y1, y1_dot) = state.get(1, &self.basis);
         let force = I * PI * r * (y1 * self.hub_stiffness + y1_dot * self.hub_damping) * self.contact_rotor;
-        let (y0, y0_dot) = (state.y(0).re, state.y_dot(0).re);
+        let (y0, y0_dot) = state.get(0, &self.basis);
+        let (y0, y0_dot) = (y0.re, y0_dot.re);
         let torque = 2.0 * PI * r * r * (self.torsional_stiffness * y0 + self.torsional_damping * y0_dot);
         frame::axle_to_iso(force, torque)
     }
@@ -396,7 +433,7 @@ impl RefTire {
 
     /// Recomputes the outputs of the state, with the models of its ring speed.
     fn refresh_outputs(&mut self) {
-        let (w, v, dw) = contact_sums(&self.state, &self.output_weights);
+        let (w, v, dw) = contact_sums(&self.state, &self.output_weights, &self.basis);
         self.contact = ContactDeformation { w, v, dw };
         self.axle = self.axle_load_of(&self.state);
     }
@@ -404,7 +441,7 @@ impl RefTire {
     /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
     /// positive toward the front). Costs N per angle.
     pub fn radial_displacement_at(&self, angle: f64) -> f64 {
-        radial_displacement(&self.state, C::from_polar(1.0, self.contact_angle() - angle))
+        radial_displacement(&self.state, &self.basis, C::from_polar(1.0, self.contact_angle() - angle))
     }
 
     /// `out[k]` = radial displacement at `angles[k]`, as [`Self::radial_displacement_at`] gives
@@ -415,7 +452,7 @@ impl RefTire {
             for (rotor, angle) in rotors.iter_mut().zip(angles) {
                 *rotor = C::from_polar(1.0, self.contact_angle() - angle);
             }
-            radial_displacements(&self.state, &rotors[..angles.len().min(out.len())], out);
+            radial_displacements(&self.state, &self.basis, &rotors[..angles.len().min(out.len())], out);
         }
     }
 
@@ -432,7 +469,8 @@ impl RefTire {
     /// Mode n in the rotating frame (Eq. 11).
     pub fn mode_state(&self, n: usize) -> ModeState {
         let rotor = self.contact_to_ring(n);
-        let (z, z_dot) = (self.state.y(n) * rotor, self.state.y_dot(n) * rotor);
+        let (y, y_dot) = self.state.get(n, &self.basis);
+        let (z, z_dot) = (y * rotor, y_dot * rotor);
         ModeState { a: z.re, b: z.im, a_dot: z_dot.re, b_dot: z_dot.im }
     }
 
@@ -445,15 +483,15 @@ impl RefTire {
             return Err(TireError::InvalidState("a value is not finite or out of range"));
         }
         let rotor = self.contact_to_ring(n).conj();
-        self.state.set(n, C::new(state.a, state.b) * rotor, C::new(state.a_dot, state.b_dot) * rotor);
+        self.state.set(n, C::new(state.a, state.b) * rotor, C::new(state.a_dot, state.b_dot) * rotor, &self.basis);
         self.refresh_outputs();
         Ok(())
     }
 
     pub fn dynamic_state(&self) -> DynamicState {
-        let contact_frame = |n: usize| {
-            let (y, y_dot) = (self.state.y(n), self.state.y_dot(n));
-            ModeState { a: y.re, b: y.im, a_dot: y_dot.re, b_dot: y_dot.im }
+        let held = |n: usize| {
+            let (p, r) = self.state.held(n);
+            [p.re, p.im, r.re, r.im]
         };
         DynamicState {
             time: self.time,
@@ -461,18 +499,18 @@ impl RefTire {
             ring_speed: self.ring_speed,
             inputs: self.inputs,
             input_rates: self.input_rates,
-            contact_frame_modes: (0..self.state.len()).map(contact_frame).collect(),
+            held_modes: (0..self.state.len()).map(held).collect(),
         }
     }
 
     /// Restores a state from [`Self::dynamic_state`]. Rejected, leaving the tire unchanged, if
     /// it has another number of modes or anything non-finite.
     pub fn set_dynamic_state(&mut self, state: &DynamicState) -> Result<(), TireError> {
-        if state.contact_frame_modes.len() != self.state.len() {
+        if state.held_modes.len() != self.state.len() {
             return Err(TireError::InvalidState("the number of modes differs from this model's"));
         }
         let all_finite = [state.time, state.ring_angle, state.ring_speed].iter().all(|x| x.is_finite())
-            && state.contact_frame_modes.iter().all(|m| [m.a, m.b, m.a_dot, m.b_dot].iter().all(|x| x.is_finite()));
+            && state.held_modes.iter().flatten().all(|x| x.is_finite());
         if !all_finite || !(0.0..TAU).contains(&state.ring_angle) {
             return Err(TireError::InvalidState("a value is not finite or out of range"));
         }
@@ -483,10 +521,11 @@ impl RefTire {
         self.ring_speed = state.ring_speed;
         self.inputs = state.inputs;
         self.input_rates = state.input_rates;
-        for (n, m) in state.contact_frame_modes.iter().enumerate() {
-            self.state.set(n, C::new(m.a, m.b), C::new(m.a_dot, m.b_dot));
-        }
+        // The held numbers are in the basis of the state's ring speed.
         self.sync_models();
+        for (n, m) in state.held_modes.iter().enumerate() {
+            self.state.set_held(n, C::new(m[0], m[1]), C::new(m[2], m[3]));
+        }
         self.refresh_outputs();
         Ok(())
     }
@@ -524,9 +563,44 @@ mod tests {
     }
 
     #[test]
+    fn eigencoordinates_step_like_the_plain_state() {
+        // The same run held in eigencoordinates and as (y, y'): every output agrees to 1e-12
+        // relative (each basis change costs at most about a digit; the runs differ only by
+        // rounding). The default tire holds every mode beyond n = 1 in eigencoordinates.
+        for kind in [PropagatorKind::Perturbation, PropagatorKind::Exact] {
+            let mut fast = RefTire::new(TireParameters::default(), kind).unwrap();
+            let inputs = Inputs { omega: 150.0, contact_fz: 8e3, contact_fx: -1.2e3, hub_ax: 2.0, hub_az: -3.0 };
+            fast.set_inputs(inputs).unwrap();
+            fast.set_input_rates(Inputs { contact_fz: 2e4, hub_az: 50.0, ..Default::default() }).unwrap();
+            let mut plain = fast.clone();
+            plain.rebuild_models_holding(-150.0, false);
+            fast.prepare_step(1e-4, -150.0);
+            assert!((2..fast.state.len()).all(|n| fast.basis.mode(n).is_some()), "{kind:?}");
+            assert!((0..plain.state.len()).all(|n| plain.basis.mode(n).is_none()));
+            for _ in 0..300 {
+                fast.step(1e-4).unwrap();
+                plain.step(1e-4).unwrap();
+            }
+            let (a, b) = (fast.contact_deformation(), plain.contact_deformation());
+            let (fa, fb) = (fast.axle_load(), plain.axle_load());
+            for (x, y) in [(a.w, b.w), (a.v, b.v), (a.dw, b.dw), (fa.fx, fb.fx), (fa.fz, fb.fz), (fa.my, fb.my)] {
+                assert!((x - y).abs() <= 1e-12 * y.abs().max(1e-9), "{kind:?}: {x} vs {y}");
+            }
+            for n in [2, 17, 30] {
+                let (x, y) = (fast.mode_state(n), plain.mode_state(n));
+                let size = y.a.abs().max(y.b.abs());
+                assert!((x.a - y.a).abs() <= 1e-12 * size && (x.b - y.b).abs() <= 1e-12 * size, "{kind:?} n={n}");
+            }
+        }
+    }
+
+    #[test]
     fn ring_angle_stays_below_two_pi() {
         assert_eq!(wrap_angle(-1e-18), 0.0);
         assert!(wrap_angle(-1e-3) < TAU);
         assert_eq!(wrap_angle(TAU), 0.0);
+        assert_eq!(wrap_angle(1.25), 1.25);
+        assert_eq!(wrap_angle(TAU + 0.5), (TAU + 0.5).rem_euclid(TAU));
+        assert_eq!(wrap_angle(-0.5), (-0.5f64).rem_euclid(TAU));
     }
 }
