@@ -145,9 +145,10 @@ fn ten_million_undamped_steps_conserve_the_load_frame_energy_and_memory_stays_fl
     // Each step is exact for an undamped mode, so only rounding accumulates. But the step applies
     // the same cached transition every time, whose eigenvalues have a modulus of 1 only to about
     // 1e-16: each mode's energy drifts linearly, by about 2 ulp per step, 10^7 x 4.4e-16 = 4.4e-9
-    // (measured: up to 4.0e-9, of either sign). The total, a sum over 30 modes of comparable
-    // energy with drifts of both signs, stays within the 1e-9 of the issue (measured: 3.3e-10
-    // with the perturbation propagator, 3.8e-10 with the exact one).
+    // (measured: up to 3.6e-9, of either sign). The total, a sum over 30 modes of comparable
+    // energy with drifts of both signs, stays within the 1e-9 of the issue (measured: 8.0e-10
+    // with the perturbation propagator, 7.9e-10 with the exact one, since the modes are held in
+    // eigencoordinates; 3.3e-10 and 3.8e-10 before).
     assert!(worst_total <= 1e-9, "relative drift of the total energy {worst_total}");
     assert!(worst_mode <= 1e-8, "relative energy drift of a mode {worst_mode}");
     // The run really moved: the hub force oscillates between 0 and 2 f (Eq. 26).

@@ -166,6 +166,11 @@ fn wrap_angle(theta: f64) -> f64 {
 }
 
 fn check_finite(inputs: &Inputs) -> Result<(), TireError> {
+    // x * 0 is 0 for finite x and NaN otherwise: one branch for the five (on every step's path).
+    let i = inputs;
+    if (i.omega * 0.0 + i.contact_fz * 0.0) + (i.contact_fx * 0.0 + i.hub_ax * 0.0) + i.hub_az * 0.0 == 0.0 {
+        return Ok(());
+    }
     match inputs.named().into_iter().find(|(_, v)| !v.is_finite()) {
         Some((name, value)) => Err(TireError::NonFiniteInput { name, value }),
         None => Ok(()),
@@ -319,32 +324,41 @@ impl RefTire {
         if !(h.is_finite() && h > 0.0) {
             return Err(TireError::InvalidStep(h));
         }
-        let end_inputs = self.inputs.advanced(&self.input_rates, h);
-        check_finite(&end_inputs)?;
+        // Inputs held over the step (no rates: the common case) need no second set of loads.
+        let ramped = self.input_rates != Inputs::default();
+        let end_inputs = if ramped { self.inputs.advanced(&self.input_rates, h) } else { self.inputs };
+        if ramped {
+            check_finite(&end_inputs)?;
+        }
         let start = frame::to_paper(&self.inputs);
-        let end = frame::to_paper(&end_inputs);
         let rebased = self.models_omega.to_bits() != start.omega.to_bits();
         if rebased {
             self.before_rebase.clone_from(&self.state);
         }
         self.prepare_step(h, start.omega);
         let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
-        let loads = StepLoads {
-            tangential: start.tangential,
-            radial: start.radial,
-            tangential_change: end.tangential - start.tangential,
-            radial_change: end.radial - start.radial,
-            hub: self.hub_load(start.hub_acceleration),
-            hub_change: self.hub_load(end.hub_acceleration - start.hub_acceleration),
+        let hub = self.hub_load(start.hub_acceleration);
+        let loads = if ramped {
+            let end = frame::to_paper(&end_inputs);
+            StepLoads {
+                tangential: start.tangential,
+                radial: start.radial,
+                tangential_change: end.tangential - start.tangential,
+                radial_change: end.radial - start.radial,
+                hub,
+                hub_change: self.hub_load(end.hub_acceleration - start.hub_acceleration),
+            }
+        } else {
+            StepLoads { tangential: start.tangential, radial: start.radial, hub, ..Default::default() }
         };
         let tables = (&self.steps, &self.output_weights, &self.basis);
         let sums = advance(&self.state, &mut self.next, tables, &loads);
         let refused = if sums.finite {
+            // The contact sums are finite; the axle load is checked here.
             let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
             let axle = self.axle_load_of(&self.next);
-            let outputs = [("contact.w", contact.w), ("contact.v", contact.v), ("contact.dw", contact.dw)];
             let forces = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
-            match outputs.into_iter().chain(forces).find(|(_, v)| !v.is_finite()) {
+            match forces.into_iter().find(|(_, v)| !v.is_finite()) {
                 Some((output, value)) => Some(TireError::OutputOverflow { time: self.time, output, value }),
                 None => {
                     (self.contact, self.axle) = (contact, axle);
@@ -367,7 +381,9 @@ impl RefTire {
         self.ring_angle = ring_angle;
         self.ring_speed = start.omega;
         self.time += h;
-        self.inputs = end_inputs;
+        if ramped {
+            self.inputs = end_inputs;
+        }
         Ok(())
     }
 
