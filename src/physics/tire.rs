@@ -582,16 +582,29 @@ mod tests {
     fn eigencoordinates_step_like_the_plain_state() {
         // The same run held in eigencoordinates and as (y, y'): every output agrees to 1e-12
         // relative (each basis change costs at most about a digit; the runs differ only by
-        // rounding). The default tire holds every mode beyond n = 1 in eigencoordinates.
-        for kind in [PropagatorKind::Perturbation, PropagatorKind::Exact] {
-            let mut fast = RefTire::new(TireParameters::default(), kind).unwrap();
-            let inputs = Inputs { omega: 150.0, contact_fz: 8e3, contact_fx: -1.2e3, hub_ax: 2.0, hub_az: -3.0 };
+        // rounding). The default tire holds every mode beyond n = 1 in eigencoordinates; near
+        // critical damping (zeta = 0.999, exact propagator, 5 rad/s) only the modes whose roots the
+        // ring speed separates are (12 of 29), the others stay (y, y') in the same step.
+        let near_critical = TireParameters { damping: super::super::Damping::ModalRatio(0.999), ..Default::default() };
+        let cases = [
+            (TireParameters::default(), PropagatorKind::Perturbation, 150.0),
+            (TireParameters::default(), PropagatorKind::Exact, 150.0),
+            (near_critical, PropagatorKind::Exact, 5.0),
+        ];
+        for (params, kind, omega) in cases {
+            let mut fast = RefTire::new(params, kind).unwrap();
+            let inputs = Inputs { omega, contact_fz: 8e3, contact_fx: -1.2e3, hub_ax: 2.0, hub_az: -3.0 };
             fast.set_inputs(inputs).unwrap();
             fast.set_input_rates(Inputs { contact_fz: 2e4, hub_az: 50.0, ..Default::default() }).unwrap();
             let mut plain = fast.clone();
-            plain.rebuild_models_holding(-150.0, false);
-            fast.prepare_step(1e-4, -150.0);
-            assert!((2..fast.state.len()).all(|n| fast.basis.mode(n).is_some()), "{kind:?}");
+            plain.rebuild_models_holding(-omega, false);
+            fast.prepare_step(1e-4, -omega);
+            let held = (2..fast.state.len()).filter(|&n| fast.basis.mode(n).is_some()).count();
+            if params == near_critical {
+                assert!(held > 0 && held < fast.state.len() - 2, "mixed: {held}");
+            } else {
+                assert_eq!(held, fast.state.len() - 2, "{kind:?}");
+            }
             assert!((0..plain.state.len()).all(|n| plain.basis.mode(n).is_none()));
             for _ in 0..300 {
                 fast.step(1e-4).unwrap();
