@@ -687,6 +687,12 @@ fn a_refused_value_keeps_the_whole_call_unset() {
     assert_eq!(unsafe { fmi2SetInteger(fmu.c, ints.as_ptr(), 2, [12, 9].as_ptr()) }, ERROR);
     assert!(last_message().contains("propagator = 9"));
     assert_eq!(fmu.enter_init(), OK);
+    // The tire's own check refuses a parameter after an input: the input is not kept either.
+    let mixed = [vr("contact.Fz"), vr("ring.r")];
+    // SAFETY: two elements each.
+    assert_eq!(unsafe { fmi2SetReal(fmu.c, mixed.as_ptr(), 2, [5e3, -1.0].as_ptr()) }, ERROR);
+    assert!(last_message().contains("ring.r = -1 is out of range"));
+    assert_eq!(fmu.get_real("contact.Fz"), 1e4);
     let mut modes = 0;
     // SAFETY: one element each.
     assert_eq!(unsafe { fmi2GetInteger(fmu.c, &ints[0], 1, &mut modes) }, OK);

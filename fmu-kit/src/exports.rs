@@ -44,7 +44,9 @@ struct Snapshot<M> {
     model: M,
 }
 
-/// The one guard every call with a component goes through.
+/// The one guard every call with a component goes through. Inlined into each fmi2 function; its
+/// refusals are logged out of line.
+#[inline(always)]
 fn guard<M: FmuModel>(
     c: fmi2Component,
     function: &str,
@@ -63,36 +65,48 @@ fn guard<M: FmuModel>(
     }
     let state = component.instance.state;
     if !allowed.contains(state) {
-        component.instance.logger.log(ERROR, &format!("{function} is not allowed in state {}", state.name()));
-        return ERROR;
+        return refuse_in_state(&component.instance.logger, function, state);
     }
     match catch_unwind(AssertUnwindSafe(|| body(component))) {
         Ok(Ok(status)) => status,
-        Ok(Err(message)) => {
-            component.instance.logger.log(ERROR, &format!("{function}: {message}"));
-            ERROR
-        }
-        Err(_) => {
-            component.instance.state = FmiState::Error;
-            component
-                .instance
-                .logger
-                .log(ERROR, &format!("{function}: internal error; the instance is now in state error"));
-            ERROR
-        }
+        Ok(Err(message)) => refuse(&component.instance.logger, function, &message),
+        Err(_) => internal_error(&mut component.instance, function),
     }
+}
+
+#[cold]
+#[inline(never)]
+fn refuse_in_state(logger: &Logger, function: &str, state: FmiState) -> fmi2Status {
+    logger.log(ERROR, &format!("{function} is not allowed in state {}", state.name()));
+    ERROR
+}
+
+#[cold]
+#[inline(never)]
+fn refuse(logger: &Logger, function: &str, message: &str) -> fmi2Status {
+    logger.log(ERROR, &format!("{function}: {message}"));
+    ERROR
+}
+
+#[cold]
+#[inline(never)]
+fn internal_error<M: FmuModel>(instance: &mut Instance<M>, function: &str) -> fmi2Status {
+    instance.state = FmiState::Error;
+    instance.logger.log(ERROR, &format!("{function}: internal error; the instance is now in state error"));
+    ERROR
 }
 
 /// A slice from an argument array; NULL is refused unless the length is 0.
 ///
 /// # Safety
 /// A non-NULL `ptr` must point to `len` valid values, as the FMI contract requires.
+#[inline]
 unsafe fn input_slice<'a, T>(ptr: *const T, len: usize, what: &str) -> Result<&'a [T], String> {
     if len == 0 {
         return Ok(&[]);
     }
     if ptr.is_null() {
-        return Err(format!("{what} is NULL with {len} elements"));
+        return Err(null_array(what, len));
     }
     // SAFETY: non-NULL, and the caller guarantees `len` readable elements.
     Ok(unsafe { std::slice::from_raw_parts(ptr, len) })
@@ -102,15 +116,21 @@ unsafe fn input_slice<'a, T>(ptr: *const T, len: usize, what: &str) -> Result<&'
 ///
 /// # Safety
 /// A non-NULL `ptr` must point to `len` writable values, as the FMI contract requires.
+#[inline]
 unsafe fn output_slice<'a, T>(ptr: *mut T, len: usize, what: &str) -> Result<&'a mut [T], String> {
     if len == 0 {
         return Ok(&mut []);
     }
     if ptr.is_null() {
-        return Err(format!("{what} is NULL with {len} elements"));
+        return Err(null_array(what, len));
     }
     // SAFETY: non-NULL, and the caller guarantees `len` writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, len) })
+}
+
+#[cold]
+fn null_array(what: &str, len: usize) -> String {
+    format!("{what} is NULL with {len} elements")
 }
 
 /// # Safety
@@ -320,21 +340,6 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
     })
 }
 
-/// Sets values one by one; if one is refused, none of them is kept.
-fn set_each<M: FmuModel, T: Copy>(
-    component: &mut Component<M>,
-    vrs: &[fmi2ValueReference],
-    values: &[T],
-    mut set: impl FnMut(&mut Instance<M>, u32, T) -> Result<(), String>,
-) -> CallResult {
-    component.instance.all_or_nothing(|instance| {
-        for (&r, &v) in vrs.iter().zip(values) {
-            set(instance, r, v)?;
-        }
-        Ok(OK)
-    })
-}
-
 pub unsafe fn fmi2SetReal<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -344,7 +349,7 @@ pub unsafe fn fmi2SetReal<M: FmuModel>(
     guard::<M>(c, "fmi2SetReal", SETTABLE, |component| {
         // SAFETY: the importer passes nvr value references and nvr values.
         let (vrs, values) = unsafe { (input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?) };
-        set_each(component, vrs, values, Instance::set_real)
+        component.instance.set_reals(vrs, values)
     })
 }
 
@@ -357,7 +362,7 @@ pub unsafe fn fmi2SetInteger<M: FmuModel>(
     guard::<M>(c, "fmi2SetInteger", SETTABLE, |component| {
         // SAFETY: the importer passes nvr value references and nvr values.
         let (vrs, values) = unsafe { (input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?) };
-        set_each(component, vrs, values, Instance::set_integer)
+        component.instance.set_integers(vrs, values)
     })
 }
 
@@ -370,7 +375,7 @@ pub unsafe fn fmi2SetBoolean<M: FmuModel>(
     guard::<M>(c, "fmi2SetBoolean", SETTABLE, |component| {
         // SAFETY: the importer passes nvr value references and nvr values.
         let (vrs, values) = unsafe { (input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?) };
-        set_each(component, vrs, values, |instance, r, v: fmi2Boolean| instance.set_boolean(r, v != 0))
+        component.instance.set_booleans(vrs, values)
     })
 }
 
@@ -383,11 +388,15 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
     guard::<M>(c, "fmi2SetString", SETTABLE, |component| {
         // SAFETY: the importer passes nvr value references and nvr values.
         let (vrs, values) = unsafe { (input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?) };
-        set_each(component, vrs, values, |instance, r, v: fmi2String| {
-            let var = Instance::<M>::string_variable(r)?;
-            // SAFETY: each value is a NUL-terminated string or NULL.
-            let text = unsafe { text(v) }.ok_or_else(|| format!("the value of {} is NULL or not UTF-8", var.name))?;
-            instance.set_string(var, text)
+        component.instance.all_or_nothing(|instance| {
+            for (&r, &v) in vrs.iter().zip(values) {
+                let var = Instance::<M>::string_variable(r)?;
+                // SAFETY: each value is a NUL-terminated string or NULL.
+                let text =
+                    unsafe { text(v) }.ok_or_else(|| format!("the value of {} is NULL or not UTF-8", var.name))?;
+                instance.set_string(var, text)?;
+            }
+            Ok(OK)
         })
     })
 }

@@ -22,15 +22,17 @@ impl<M: FmuModel> Instance<M> {
         Self { logger, state: Instantiated, model, guid }
     }
 
+    #[inline]
     fn variable(vr: u32) -> Result<&'static Var<M>, String> {
-        M::table().get(vr as usize).ok_or_else(|| format!("unknown value reference {vr}"))
+        M::table().get(vr as usize).ok_or_else(|| unknown(vr))
     }
 
     /// The variable of `vr`, refused unless of type `wanted`.
+    #[inline]
     fn typed(vr: u32, wanted: FmiType) -> Result<&'static Var<M>, String> {
         let var = Self::variable(vr)?;
         if var.kind.fmi_type() != wanted {
-            return Err(var.not_of_type(wanted.name()));
+            return Err(not_of_type(var, wanted));
         }
         Ok(var)
     }
@@ -70,42 +72,39 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status_fmi2OK)
     }
 
+    #[inline]
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> CallResult {
         if !(step.is_finite() && step > 0.0) {
-            return Err(format!("communicationStepSize = {step} must be finite and > 0"));
+            return Err(bad_step(step));
         }
         if !(communication_point + step).is_finite() {
-            return Err(format!(
-                "currentCommunicationPoint + communicationStepSize = {communication_point} + {step} is not finite"
-            ));
+            return Err(bad_step_end(communication_point, step));
         }
         let time = self.model.time();
         let tolerance = 1e-9 * time.abs().max(communication_point.abs()) + 1e-6 * step;
         if !communication_point.is_finite() || (communication_point - time).abs() > tolerance {
-            return Err(format!(
-                "currentCommunicationPoint = {communication_point} does not match the FMU time {time} (a gap or overlap in time)"
-            ));
+            return Err(time_mismatch(communication_point, time));
         }
         self.model.do_step(communication_point, step, &self.logger)
     }
 
-    fn require_settable(&self, var: &Var<M>, value: &dyn std::fmt::Display) -> Result<(), String> {
-        let initializing = matches!(self.state, Instantiated | InitializationMode);
-        match var.causality {
-            Causality::Parameter if var.variability == Variability::Fixed && !initializing => Err(format!(
-                "{} is a fixed parameter and cannot be set after initialization (the value {value} was not set)",
-                var.name
-            )),
-            Causality::Output | Causality::CalculatedParameter => Err(format!(
-                "{} is an {} and cannot be set (the value {value} was not set)",
-                var.name,
-                var.causality.as_str()
-            )),
-            _ => Ok(()),
+    #[inline]
+    fn require_settable(&self, var: &Var<M>, value: impl std::fmt::Display) -> Result<(), String> {
+        let refused = match var.causality {
+            Causality::Input => false,
+            Causality::Parameter => {
+                var.variability == Variability::Fixed && !matches!(self.state, Instantiated | InitializationMode)
+            }
+            Causality::Output | Causality::CalculatedParameter => true,
+        };
+        if refused {
+            return Err(not_settable(var, value));
         }
+        Ok(())
     }
 
-    /// Runs a multi-value fmi2SetXxx: if any value is refused, none of the call is kept.
+    /// Runs a multi-value fmi2SetXxx: if any value is refused, none of the call is kept. Used
+    /// where [`Self::set_checked`] does not fit; it always saves the settable values.
     pub fn all_or_nothing(&mut self, body: impl FnOnce(&mut Self) -> CallResult) -> CallResult {
         let saved = self.model.save_settable();
         let result = body(self);
@@ -115,13 +114,62 @@ impl<M: FmuModel> Instance<M> {
         result
     }
 
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let var = Self::typed(vr, FmiType::Real)?;
-        self.require_settable(var, &value)?;
-        if !value.is_finite() {
-            return Err(format!("{} = {value} is not finite; the value was not set", var.name));
+    /// Runs a multi-value fmi2SetXxx as if value by value: the first value refused (in order) is
+    /// reported, and none of the call is kept. `check` is the kit's check of one value: it changes
+    /// nothing and does not depend on the model, so all of them run first; `apply` is the model's
+    /// set. The settable values are saved only if the model may refuse one of the values
+    /// ([`FmuModel::may_refuse`]); otherwise nothing is applied unless every value passed.
+    #[inline]
+    fn set_checked<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Self, u32, T) -> Result<&'static Var<M>, String>,
+        mut apply: impl FnMut(&mut M, &Var<M>, T) -> Result<(), String>,
+    ) -> CallResult {
+        let (mut checked, mut refusal, mut fallible) = (0, None, false);
+        for (&vr, &value) in vrs.iter().zip(values) {
+            match check(self, vr, value) {
+                Ok(var) => fallible |= M::may_refuse(var),
+                Err(e) => {
+                    refusal = Some(e);
+                    break;
+                }
+            }
+            checked += 1;
         }
-        self.model.set_real(var, value)
+        let table = M::table();
+        let mut checked_values = vrs[..checked].iter().zip(values).map(|(&vr, &value)| (&table[vr as usize], value));
+        if !fallible {
+            if let Some(e) = refusal {
+                return Err(e);
+            }
+            checked_values.try_for_each(|(var, value)| apply(&mut self.model, var, value))?;
+            return Ok(fmi2Status_fmi2OK);
+        }
+        let saved = self.model.save_settable();
+        let result = checked_values
+            .try_for_each(|(var, value)| apply(&mut self.model, var, value))
+            .and(refusal.map_or(Ok(()), Err));
+        if result.is_err() {
+            self.model.restore_settable(saved);
+        }
+        result.map(|()| fmi2Status_fmi2OK)
+    }
+
+    #[inline]
+    fn check_real(&self, vr: u32, value: f64) -> Result<&'static Var<M>, String> {
+        let var = Self::typed(vr, FmiType::Real)?;
+        self.require_settable(var, value)?;
+        if !value.is_finite() {
+            return Err(not_finite(var, value));
+        }
+        Ok(var)
+    }
+
+    /// fmi2SetReal.
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.set_checked(vrs, values, Self::check_real, M::set_real)
     }
 
     pub fn set_real_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {
@@ -141,20 +189,35 @@ impl<M: FmuModel> Instance<M> {
         self.model.set_real_input_derivative(var, value)
     }
 
-    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+    fn check_integer(&self, vr: u32, value: i32) -> Result<&'static Var<M>, String> {
         let var = Self::variable(vr)?;
         let Kind::Integer { min, max, .. } = var.kind else { return Err(var.not_of_type("Integer")) };
-        self.require_settable(var, &value)?;
+        self.require_settable(var, value)?;
         if !(min..=max).contains(&value) {
             return Err(format!("{} = {value} is out of range: it must be from {min} to {max}", var.name));
         }
-        self.model.set_integer(var, value)
+        Ok(var)
     }
 
-    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    /// fmi2SetInteger.
+    pub fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_checked(vrs, values, Self::check_integer, M::set_integer)
+    }
+
+    fn check_boolean(&self, vr: u32, value: bool) -> Result<&'static Var<M>, String> {
         let var = Self::typed(vr, FmiType::Boolean)?;
-        self.require_settable(var, &value)?;
-        self.model.set_boolean(var, value)
+        self.require_settable(var, value)?;
+        Ok(var)
+    }
+
+    /// fmi2SetBoolean, with the values as the importer passed them (nonzero is true).
+    pub fn set_booleans(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_checked(
+            vrs,
+            values,
+            |instance, vr, v| instance.check_boolean(vr, v != 0),
+            |model, var, v| model.set_boolean(var, v != 0),
+        )
     }
 
     /// The String variable of `vr` (its value is read only once the type is right).
@@ -163,15 +226,19 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_string(&mut self, var: &Var<M>, value: &str) -> Result<(), String> {
-        self.require_settable(var, &value)?;
+        self.require_settable(var, value)?;
         self.model.set_string(var, value)
     }
 
     /// Reads Real values: every reference is checked before the model computes any.
+    #[inline]
     pub fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         // No allocation: this is on every step's path.
+        let table = M::table();
         for &vr in vrs {
-            Self::typed(vr, FmiType::Real)?;
+            if !table.get(vr as usize).is_some_and(|var| matches!(var.kind, Kind::Real { .. })) {
+                return Self::typed(vr, FmiType::Real).map(|_| ());
+            }
         }
         self.model.get_reals(vrs, values)
     }
@@ -193,4 +260,50 @@ impl<M: FmuModel> Instance<M> {
         let value = matches!(var.kind, Kind::String { .. }).then(|| self.model.get_string(var)).flatten();
         value.ok_or_else(|| var.not_of_type("String"))
     }
+}
+
+// The messages of refusals, out of the hot paths.
+
+#[cold]
+fn unknown(vr: u32) -> String {
+    format!("unknown value reference {vr}")
+}
+
+#[cold]
+fn not_of_type<B>(var: &Variable<B>, wanted: FmiType) -> String {
+    var.not_of_type(wanted.name())
+}
+
+#[cold]
+fn not_settable<B>(var: &Variable<B>, value: impl std::fmt::Display) -> String {
+    if var.causality == Causality::Parameter {
+        format!(
+            "{} is a fixed parameter and cannot be set after initialization (the value {value} was not set)",
+            var.name
+        )
+    } else {
+        format!("{} is an {} and cannot be set (the value {value} was not set)", var.name, var.causality.as_str())
+    }
+}
+
+#[cold]
+fn not_finite<B>(var: &Variable<B>, value: f64) -> String {
+    format!("{} = {value} is not finite; the value was not set", var.name)
+}
+
+#[cold]
+fn bad_step(step: f64) -> String {
+    format!("communicationStepSize = {step} must be finite and > 0")
+}
+
+#[cold]
+fn bad_step_end(communication_point: f64, step: f64) -> String {
+    format!("currentCommunicationPoint + communicationStepSize = {communication_point} + {step} is not finite")
+}
+
+#[cold]
+fn time_mismatch(communication_point: f64, time: f64) -> String {
+    format!(
+        "currentCommunicationPoint = {communication_point} does not match the FMU time {time} (a gap or overlap in time)"
+    )
 }

@@ -81,6 +81,13 @@ pub trait FmuModel: Clone + Sized + 'static {
         Err(format!("{} takes no input derivative", var.name))
     }
 
+    /// Whether a set of `var` may refuse a value that passed the kit's checks. A multi-value
+    /// fmi2SetXxx whose variables all answer `false` is applied without [`Self::save_settable`],
+    /// so `false` must hold in every state and for every such value. `true` is always correct.
+    fn may_refuse(_var: &Variable<Self::Binding>) -> bool {
+        true
+    }
+
     fn save_settable(&self) -> Self::Settable;
     fn restore_settable(&mut self, saved: Self::Settable);
 

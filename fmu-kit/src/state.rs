@@ -25,27 +25,39 @@ impl FmiState {
     }
 }
 
-/// Which states allow a call.
-#[derive(Clone, Copy, Debug)]
-pub struct Allowed(pub &'static [FmiState]);
+/// Which states allow a call: a bit per state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Allowed(u8);
 
 use FmiState::*;
 
 // The masks follow the co-simulation state table of the FMI 2.0 standard (Sec. 4.2.4), without
 // the states the kit never enters (stepInProgress, stepFailed, stepCanceled: fmi2DoStep is
 // synchronous and never returns fmi2Discard).
-pub const ANY: Allowed = Allowed(&[Instantiated, InitializationMode, StepComplete, Terminated, Error]);
-pub const BEFORE_INIT: Allowed = Allowed(&[Instantiated]);
-pub const IN_INIT: Allowed = Allowed(&[InitializationMode]);
-pub const STEPPING: Allowed = Allowed(&[StepComplete]);
-pub const GETTABLE: Allowed = Allowed(&[InitializationMode, StepComplete, Terminated, Error]);
-pub const SETTABLE: Allowed = Allowed(&[Instantiated, InitializationMode, StepComplete]);
+pub const ANY: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete, Terminated, Error]);
+pub const BEFORE_INIT: Allowed = Allowed::of(&[Instantiated]);
+pub const IN_INIT: Allowed = Allowed::of(&[InitializationMode]);
+pub const STEPPING: Allowed = Allowed::of(&[StepComplete]);
+pub const GETTABLE: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
+pub const SETTABLE: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
 /// fmi2GetStatus and its typed variants: only between steps and after termination.
-pub const STATUS: Allowed = Allowed(&[StepComplete, Terminated]);
+pub const STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
 
 impl Allowed {
+    /// The mask of `states`.
+    pub const fn of(states: &[FmiState]) -> Allowed {
+        let mut bits = 0;
+        let mut k = 0;
+        while k < states.len() {
+            bits |= 1 << states[k] as u8;
+            k += 1;
+        }
+        Allowed(bits)
+    }
+
+    #[inline]
     pub fn contains(self, state: FmiState) -> bool {
-        self.0.contains(&state)
+        self.0 & (1 << state as u8) != 0
     }
 }
 

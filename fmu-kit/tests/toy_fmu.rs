@@ -159,6 +159,11 @@ impl FmuModel for Toy {
         Ok(())
     }
 
+    /// Only k has a check of the model's own.
+    fn may_refuse(var: &Variable<B>) -> bool {
+        var.binding == B::K
+    }
+
     fn save_settable(&self) -> Self::Settable {
         (self.k, self.n, self.flag, self.label.clone(), self.u)
     }
@@ -363,6 +368,37 @@ fn a_refused_value_keeps_none_of_the_call() {
     // SAFETY: a live component, one element each.
     assert_eq!(unsafe { fmi2SetInteger(fmu.c, &n, 1, &bad) }, ERROR);
     assert_eq!(messages(), ["fmi2SetInteger: n = 11 is out of range: it must be from 0 to 10"]);
+}
+
+#[test]
+fn a_refusal_keeps_none_of_the_call_without_a_saved_copy() {
+    // u, n and flag take every value the kit accepts (Toy::may_refuse): such a call is applied
+    // only once every value has passed the kit's checks.
+    let fmu = Fmu::in_state(FmiState::InitializationMode);
+    assert_eq!(fmu.set_reals(&["u", "u"], &[4.0, f64::INFINITY]), ERROR);
+    assert_eq!(messages(), ["fmi2SetReal: u = inf is not finite; the value was not set"]);
+    assert_eq!(fmu.set_reals(&["u", "y"], &[4.0, 1.0]), ERROR);
+    assert_eq!(messages(), ["fmi2SetReal: y is an output and cannot be set (the value 1 was not set)"]);
+    assert_eq!(fmu.get("u"), Ok(0.0));
+    let (n, flag, mut read) = (vr("n"), vr("flag"), 0);
+    // SAFETY: a live component and arrays of the stated lengths.
+    unsafe {
+        assert_eq!(fmi2SetInteger(fmu.c, [n, n].as_ptr(), 2, [5, 11].as_ptr()), ERROR);
+        assert_eq!(fmi2GetInteger(fmu.c, &n, 1, &mut read), OK);
+        assert_eq!(read, 3);
+        assert_eq!(fmi2SetBoolean(fmu.c, [flag, vr("k")].as_ptr(), 2, [1, 1].as_ptr()), ERROR);
+        assert_eq!(fmi2GetBoolean(fmu.c, &flag, 1, &mut read), OK);
+        assert_eq!(read, 0);
+    }
+    let log = messages();
+    assert_eq!(log[0], "fmi2SetInteger: n = 11 is out of range: it must be from 0 to 10");
+    assert!(log[1].ends_with("k (value reference 0) is not of type Boolean"), "{log:?}");
+    // The first refusal in order is reported: the model's own before a later one of the kit's.
+    assert_eq!(fmu.set_reals(&["u", "k", "u"], &[4.0, -1.0, f64::NAN]), ERROR);
+    assert_eq!(messages(), ["fmi2SetReal: k = -1 must be >= 0"]);
+    assert_eq!((fmu.get("k"), fmu.get("u")), (Ok(2.0), Ok(0.0)));
+    assert_eq!(fmu.set_reals(&["u", "k"], &[4.0, 3.0]), OK);
+    assert_eq!((fmu.get("k"), fmu.get("u")), (Ok(3.0), Ok(4.0)));
 }
 
 #[test]

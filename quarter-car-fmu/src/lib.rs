@@ -284,6 +284,11 @@ impl FmuModel for QuarterCarModel {
         Ok(())
     }
 
+    /// The inputs and init.equilibrium take every value the kit accepts.
+    fn may_refuse(var: &Variable<Binding>) -> bool {
+        !matches!(var.binding, Binding::AxleFz | Binding::ContactW | Binding::ContactDw | Binding::InitEquilibrium)
+    }
+
     fn save_settable(&self) -> Settable {
         (self.params, self.init_equilibrium, self.inputs)
     }

@@ -83,11 +83,123 @@ impl TireModel {
         Ok(tire)
     }
 
-    fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
-        let Some(tire) = &self.tire else { return OK };
-        if self.warned_supercritical || !tire.is_supercritical() {
-            return OK;
+    /// fmi2SetReal of a parameter or of gravity, checked as a whole parameter set.
+    fn set_real_parameter(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        let mut params = self.params;
+        match var.binding {
+            Binding::Radius => params.radius = value,
+            Binding::Width => params.width = value,
+            Binding::Thickness => params.thickness = value,
+            Binding::Area => params.area = value,
+            Binding::Density => params.density = value,
+            Binding::BendingStiffness => params.bending_stiffness = value,
+            Binding::Pressure => params.pressure = value,
+            Binding::RadialStiffness => params.radial_stiffness = value,
+            Binding::TangentialStiffness => params.tangential_stiffness = value,
+            Binding::DampingRatio => params.damping = Damping::ModalRatio(value),
+            Binding::ContactAngle => params.contact_angle = value,
+            Binding::Gravity if value < 0.0 => {
+                return Err(format!(
+                    "{} = {value} is out of range: it must be finite and >= 0; the value was not set",
+                    var.name
+                ));
+            }
+            Binding::Gravity => self.gravity = value,
+            _ => return Err(format!("{} cannot be set", var.name)),
         }
+        if let Err(e) = params.validate() {
+            return Err(parameter_message(&e));
+        }
+        self.params = params;
+        Ok(())
+    }
+
+    /// fmi2GetReal before fmi2ExitInitializationMode: outputs come from a tire built for the
+    /// purpose.
+    #[inline(never)]
+    fn reals_before_initialization(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        let table = table();
+        if vrs.iter().any(|&vr| table[vr as usize].causality == Causality::Output) {
+            self.reals(Some(&self.build_tire()?), vrs, values)
+        } else {
+            self.reals(None, vrs, values)
+        }
+    }
+
+    /// fmi2GetReal of known Real variables, from `tire` (`None`: no output is read).
+    #[inline]
+    fn reals(&self, tire: Option<&RefTire>, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        let table = table();
+        // The core keeps the scalar outputs of its state: these are copies.
+        let axle = tire.map(RefTire::axle_load).unwrap_or_default();
+        let contact = tire.map(RefTire::contact_deformation).unwrap_or_default();
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let var = &table[vr as usize];
+            // The outputs of every step here, the rest out of line (else the compiler loads
+            // every field ahead of the loop).
+            *value = match var.binding {
+                Binding::AxleFx => axle.fx,
+                Binding::AxleFz => axle.fz,
+                Binding::AxleMy => axle.my,
+                Binding::ContactW => contact.w,
+                Binding::ContactV => contact.v,
+                Binding::ContactDw => contact.dw,
+                _ => self.other_real(tire, var)?,
+            };
+            // An overflowed output is refused, never returned (omega_critical is +inf on purpose
+            // where no critical speed exists).
+            if !value.is_finite() && var.causality == Causality::Output {
+                return Err(format!("{} = {}: {OVERFLOW}", var.name, *value));
+            }
+        }
+        Ok(())
+    }
+
+    /// A Real value other than the axle and contact outputs (which [`Self::reals`] reads).
+    #[inline(never)]
+    fn other_real(&self, tire: Option<&RefTire>, var: &Variable) -> Result<f64, String> {
+        let (p, i) = (&self.params, &self.inputs);
+        Ok(match var.binding {
+            Binding::Radius => p.radius,
+            Binding::Width => p.width,
+            Binding::Thickness => p.thickness,
+            Binding::Area => p.area,
+            Binding::Density => p.density,
+            Binding::BendingStiffness => p.bending_stiffness,
+            Binding::Pressure => p.pressure,
+            Binding::RadialStiffness => p.radial_stiffness,
+            Binding::TangentialStiffness => p.tangential_stiffness,
+            Binding::DampingRatio => match p.damping {
+                Damping::ModalRatio(z) => z,
+                Damping::Distributed { .. } => f64::NAN,
+            },
+            Binding::ContactAngle => p.contact_angle,
+            Binding::Gravity => self.gravity,
+            Binding::Omega => i.omega,
+            Binding::ContactFz => i.contact_fz,
+            Binding::ContactFx => i.contact_fx,
+            Binding::HubAx => i.hub_ax,
+            Binding::HubAz => i.hub_az,
+            Binding::RingW(k) => {
+                tire.map_or(0.0, |t| t.radial_displacement_at(p.contact_angle + TAU * k as f64 / PROFILE_POINTS as f64))
+            }
+            Binding::OmegaCritical => modal::critical_speed(p).unwrap_or(f64::INFINITY),
+            _ => return Err(var.not_of_type("Real")),
+        })
+    }
+
+    /// Warns once when the tire runs above its critical speed; on every step's path.
+    #[inline]
+    fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        match &self.tire {
+            Some(tire) if !self.warned_supercritical && tire.is_supercritical() => self.warn_supercritical(log),
+            _ => OK,
+        }
+    }
+
+    #[cold]
+    fn warn_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        let Some(tire) = &self.tire else { return OK };
         self.warned_supercritical = true;
         let critical = tire.critical_speed().unwrap_or(f64::INFINITY);
         let damped = match self.params.damping {
@@ -144,6 +256,13 @@ fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs)) {
     // All three were accepted by this tire before, so they are accepted again.
     let _ = tire.set_inputs(inputs);
     let _ = tire.set_input_rates(rates);
+}
+
+/// Whether `a` and `b` hold the same values, to the bit (signed zeros differ).
+fn same_bits(a: &Inputs, b: &Inputs) -> bool {
+    let bits = |i: &Inputs| [i.omega, i.contact_fz, i.contact_fx, i.hub_ax, i.hub_az].map(f64::to_bits);
+    // Folded with xor and or: a chain of == would become a call of memcmp.
+    bits(a).iter().zip(bits(b)).fold(0, |d, (x, y)| d | (x ^ y)) == 0
 }
 
 /// The field of `inputs` (or of their rates) that an input variable is bound to.
@@ -204,6 +323,7 @@ impl FmuModel for TireModel {
         Ok(self.warn_if_supercritical(log))
     }
 
+    #[inline]
     fn do_step(&mut self, communication_point: f64, step: f64, log: &Logger) -> CallResult {
         let inputs = self.core_inputs()?;
         let Some(tire) = self.tire.as_mut() else {
@@ -211,7 +331,10 @@ impl FmuModel for TireModel {
         };
         let before = (tire.time(), *tire.inputs(), *tire.input_rates());
         tire.set_inputs(inputs).map_err(|e| e.to_string())?;
-        tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
+        // The rates are zero on most steps: an unchanged set is skipped.
+        if !same_bits(tire.input_rates(), &self.input_rates) {
+            tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
+        }
         tire.set_time(communication_point);
         // Above the critical speed with damping the response grows until the outputs overflow:
         // the core refuses such a step and keeps its state.
@@ -234,65 +357,11 @@ impl FmuModel for TireModel {
         *self = Self::with_parameters(self.defaults);
     }
 
-    /// Outputs before initialization come from a tire built for the purpose.
     fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        let table = table();
-        let needs_tire = vrs.iter().any(|&vr| table[vr as usize].causality == Causality::Output);
-        let built;
-        let tire = match (&self.tire, needs_tire) {
-            (Some(t), _) => Some(t),
-            (None, true) => {
-                built = self.build_tire()?;
-                Some(&built)
-            }
-            (None, false) => None,
-        };
-        // The core keeps the scalar outputs of its state: these are copies.
-        let axle = tire.map(RefTire::axle_load).unwrap_or_default();
-        let contact = tire.map(RefTire::contact_deformation).unwrap_or_default();
-        let (p, i) = (&self.params, &self.inputs);
-        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let var = &table[vr as usize];
-            *value = match var.binding {
-                Binding::Radius => p.radius,
-                Binding::Width => p.width,
-                Binding::Thickness => p.thickness,
-                Binding::Area => p.area,
-                Binding::Density => p.density,
-                Binding::BendingStiffness => p.bending_stiffness,
-                Binding::Pressure => p.pressure,
-                Binding::RadialStiffness => p.radial_stiffness,
-                Binding::TangentialStiffness => p.tangential_stiffness,
-                Binding::DampingRatio => match p.damping {
-                    Damping::ModalRatio(z) => z,
-                    Damping::Distributed { .. } => f64::NAN,
-                },
-                Binding::ContactAngle => p.contact_angle,
-                Binding::Gravity => self.gravity,
-                Binding::Omega => i.omega,
-                Binding::ContactFz => i.contact_fz,
-                Binding::ContactFx => i.contact_fx,
-                Binding::HubAx => i.hub_ax,
-                Binding::HubAz => i.hub_az,
-                Binding::AxleFx => axle.fx,
-                Binding::AxleFz => axle.fz,
-                Binding::AxleMy => axle.my,
-                Binding::ContactW => contact.w,
-                Binding::ContactV => contact.v,
-                Binding::ContactDw => contact.dw,
-                Binding::RingW(k) => tire.map_or(0.0, |t| {
-                    t.radial_displacement_at(p.contact_angle + TAU * k as f64 / PROFILE_POINTS as f64)
-                }),
-                Binding::OmegaCritical => modal::critical_speed(p).unwrap_or(f64::INFINITY),
-                _ => return Err(var.not_of_type("Real")),
-            };
-            // An overflowed output is refused, never returned (omega_critical is +inf on purpose
-            // where no critical speed exists).
-            if var.causality == Causality::Output && !value.is_finite() {
-                return Err(format!("{} = {}: {OVERFLOW}", var.name, *value));
-            }
+        match &self.tire {
+            Some(tire) => self.reals(Some(tire), vrs, values),
+            None => self.reals_before_initialization(vrs, values),
         }
-        Ok(())
     }
 
     fn get_integer(&self, var: &Variable) -> Option<i32> {
@@ -307,41 +376,14 @@ impl FmuModel for TireModel {
         (var.binding == Binding::InitEquilibrium).then_some(self.init_equilibrium)
     }
 
+    #[inline]
     fn set_real(&mut self, var: &Variable, value: f64) -> Result<(), String> {
-        let mut params = self.params;
-        match var.binding {
-            Binding::Radius => params.radius = value,
-            Binding::Width => params.width = value,
-            Binding::Thickness => params.thickness = value,
-            Binding::Area => params.area = value,
-            Binding::Density => params.density = value,
-            Binding::BendingStiffness => params.bending_stiffness = value,
-            Binding::Pressure => params.pressure = value,
-            Binding::RadialStiffness => params.radial_stiffness = value,
-            Binding::TangentialStiffness => params.tangential_stiffness = value,
-            Binding::DampingRatio => params.damping = Damping::ModalRatio(value),
-            Binding::ContactAngle => params.contact_angle = value,
-            Binding::Gravity if value < 0.0 => {
-                return Err(format!(
-                    "{} = {value} is out of range: it must be finite and >= 0; the value was not set",
-                    var.name
-                ));
-            }
-            Binding::Gravity => self.gravity = value,
-            binding => match input_field(&mut self.inputs, binding) {
-                // An input: nothing else to check (it is finite), and this is on every step's path.
-                Some(field) => {
-                    *field = value;
-                    return Ok(());
-                }
-                None => return Err(format!("{} cannot be set", var.name)),
-            },
+        // An input: nothing else to check (it is finite), and this is on every step's path.
+        if let Some(field) = input_field(&mut self.inputs, var.binding) {
+            *field = value;
+            return Ok(());
         }
-        if let Err(e) = params.validate() {
-            return Err(parameter_message(&e));
-        }
-        self.params = params;
-        Ok(())
+        self.set_real_parameter(var, value)
     }
 
     fn set_integer(&mut self, var: &Variable, value: i32) -> Result<(), String> {
@@ -371,6 +413,21 @@ impl FmuModel for TireModel {
             None => return Err(format!("{} is not a Real input", var.name)),
         }
         Ok(())
+    }
+
+    /// The inputs, modes, propagator and init.equilibrium take every value the kit accepts.
+    fn may_refuse(var: &Variable) -> bool {
+        !matches!(
+            var.binding,
+            Binding::Omega
+                | Binding::ContactFz
+                | Binding::ContactFx
+                | Binding::HubAx
+                | Binding::HubAz
+                | Binding::Modes
+                | Binding::Propagator
+                | Binding::InitEquilibrium
+        )
     }
 
     fn save_settable(&self) -> Settable {
