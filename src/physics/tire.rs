@@ -430,6 +430,7 @@ impl RefTire {
         self.axle
     }
 
+    #[inline(always)]
     fn axle_load_of(&self, state: &ModalState) -> AxleLoad {
         let r = self.params.radius;
         // Rotating frame to fixed: times e^{i Theta} = e^{i phi0} e^{-i theta0}.
