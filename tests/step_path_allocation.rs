@@ -1,26 +1,27 @@
 //! The step path (fmi2SetReal, fmi2DoStep, fmi2GetReal through the C ABI) allocates nothing once
-//! the propagator is built: a counting global allocator sees zero allocations.
+//! the propagator is built, nor when a new wheel speed or step size rebuilds it: a counting global
+//! allocator sees zero allocations.
 
 mod fmi_support;
 
 use fmi_support::*;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
 thread_local! {
-    // Only this test's thread is counted: the harness allocates on its own threads.
-    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    // Only the test's own thread is counted, per thread: the harness allocates on its own
+    // threads, and the tests run in parallel.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
 }
 
 // SAFETY: forwards to the system allocator and only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+            ALLOCATIONS.with(|a| a.set(a.get() + 1));
         }
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
@@ -60,5 +61,37 @@ fn stepping_and_reading_outputs_allocates_nothing() {
         t += 1e-4;
     }
     COUNTING.with(|c| c.set(false));
-    assert_eq!(ALLOCATIONS.load(Ordering::Relaxed), 0);
+    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+}
+
+#[test]
+fn rebuilding_for_a_new_speed_or_step_allocates_nothing() {
+    // An accelerating wheel: omega changes on every step (new modal models, eigencoordinates and
+    // step table), and the step size alternates (new step table).
+    let fmu = Fmu::new();
+    fmu.initialize();
+    let outputs: Vec<u32> = SCALAR_OUTPUTS.iter().map(|n| vr(n)).collect();
+    let inputs = [vr("omega"), vr("contact.Fz")];
+    let mut values = vec![0.0; outputs.len()];
+    let mut t = fmu.run(0.0, 1e-4, 2);
+    for k in 0..201 {
+        if k == 1 {
+            COUNTING.with(|c| c.set(true));
+        }
+        let h = if k % 2 == 0 { 1e-4 } else { 2e-4 };
+        let load = [200.0 + 0.5 * k as f64, 1e4];
+        // SAFETY: live component, arrays of the stated lengths.
+        unsafe {
+            assert_eq!(ref_tire::fmi::exports::fmi2SetReal(fmu.c, inputs.as_ptr(), 2, load.as_ptr()), OK);
+            assert_eq!(ref_tire::fmi::exports::fmi2DoStep(fmu.c, t, h, 1), OK);
+            assert_eq!(
+                ref_tire::fmi::exports::fmi2GetReal(fmu.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()),
+                OK
+            );
+        }
+        t += h;
+    }
+    COUNTING.with(|c| c.set(false));
+    assert!(values.iter().all(|v| v.is_finite()));
+    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
 }

@@ -97,13 +97,29 @@ impl Basis {
         Self { modes: vec![None; modes], diagonal: vec![false; block_count(modes)] }
     }
 
+    #[cfg(test)]
     pub fn new(eigenbases: Vec<Option<Eigenbasis>>) -> Self {
-        let modes = eigenbases.len();
-        let diagonal: Vec<bool> = (0..block_count(modes))
-            .map(|b| b > 0 && (b * LANES..((b + 1) * LANES).min(modes)).all(|n| eigenbases[n].is_some()))
-            .collect();
-        let held = eigenbases.into_iter().enumerate().map(|(n, e)| e.filter(|_| diagonal[n / LANES])).collect();
-        Self { modes: held, diagonal }
+        let mut basis = Self::default();
+        basis.assign(eigenbases.into_iter());
+        basis
+    }
+
+    /// Becomes the basis of the given per-mode eigenbases, reusing its storage (a rebuild for a
+    /// new ring speed allocates nothing).
+    pub fn assign(&mut self, eigenbases: impl Iterator<Item = Option<Eigenbasis>>) {
+        self.modes.clear();
+        self.modes.extend(eigenbases);
+        let modes = self.modes.len();
+        self.diagonal.clear();
+        for b in 0..block_count(modes) {
+            let all = (b * LANES..((b + 1) * LANES).min(modes)).all(|n| self.modes[n].is_some());
+            self.diagonal.push(b > 0 && all);
+        }
+        for (n, mode) in self.modes.iter_mut().enumerate() {
+            if !self.diagonal[n / LANES] {
+                *mode = None;
+            }
+        }
     }
 
     /// The eigenbasis mode n is held in, if it is held in one.
@@ -175,6 +191,12 @@ impl ModalState {
             let (y, y_dot) = self.get(n, from);
             self.set(n, y, y_dot, to);
         }
+    }
+
+    /// Becomes a copy of `other` (of the same size) without allocating.
+    pub fn copy_from(&mut self, other: &ModalState) {
+        self.blocks.copy_from_slice(&other.blocks);
+        self.modes = other.modes;
     }
 
     pub fn fill_zero(&mut self) {

@@ -128,6 +128,8 @@ pub struct RefTire {
     output_weights: OutputTable,
     /// How `state` holds each mode, from `models`.
     basis: Basis,
+    /// The storage of the previous basis, reused by the next rebuild.
+    spare_basis: Basis,
     /// Modal load per unit F_t and per unit f: kappa_n and i kappa_n n.
     tangential_gains: Vec<C>,
     radial_gains: Vec<C>,
@@ -192,6 +194,7 @@ impl RefTire {
             steps_key: None,
             output_weights: OutputTable::zeros(count),
             basis: Basis::plain(count),
+            spare_basis: Basis::plain(count),
             tangential_gains: (0..count).map(|n| C::new(projection(n), 0.0)).collect(),
             radial_gains: (0..count).map(|n| C::new(0.0, projection(n) * n as f64)).collect(),
             state: ModalState::zeros(count),
@@ -285,9 +288,10 @@ impl RefTire {
             .models
             .iter()
             .map(|m| Some(Eigenbasis::new(m.eigenvalues()?, m.eigenvectors()?)).filter(|_| eigencoordinates));
-        let basis = Basis::new(eigenbases.collect());
+        let mut basis = std::mem::take(&mut self.spare_basis);
+        basis.assign(eigenbases);
         self.state.rebase(&self.basis, &basis);
-        self.basis = basis;
+        self.spare_basis = std::mem::replace(&mut self.basis, basis);
         for (n, model) in self.models.iter().enumerate() {
             let g = model.generator();
             self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper, &self.basis);
@@ -333,7 +337,7 @@ impl RefTire {
         let start = frame::to_paper(&self.inputs);
         let rebased = self.models_omega.to_bits() != start.omega.to_bits();
         if rebased {
-            self.before_rebase.clone_from(&self.state);
+            self.before_rebase.copy_from(&self.state);
         }
         self.prepare_step(h, start.omega);
         let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
