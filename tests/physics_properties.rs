@@ -140,7 +140,7 @@ fn ten_steps_equal_one_step_of_ten_times_the_size() {
 #[test]
 fn step_count_does_not_matter_under_constant_inputs() {
     // 0.1 s in 1, 10 or 1000 steps from rest: the same state. Rounding grows with the step count
-    // (1000 steps: 3e-13 measured); tolerance 1e-11 of the state norm.
+    // (1000 steps: 4.8e-13 measured); tolerance 1e-11 of the state norm.
     for kind in KINDS {
         for zeta in [0.01, 0.1] {
             let p = params(zeta);
