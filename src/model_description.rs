@@ -106,7 +106,6 @@ pub fn readme_with_variable_table(readme: &str) -> String {
 mod tests {
     use super::*;
     use crate::variables::{Causality, Kind};
-    use quick_xml::events::Event;
 
     fn attr<'a>(xml: &'a str, name: &str) -> &'a str {
         let key = format!("{name}=\"");
@@ -131,21 +130,7 @@ mod tests {
 
     #[test]
     fn xml_is_well_formed() {
-        let xml = model_description_xml();
-        let mut reader = quick_xml::Reader::from_str(&xml);
-        reader.config_mut().check_comments = true;
-        reader.config_mut().check_end_names = true;
-        let mut depth = 0i32;
-        loop {
-            match reader.read_event() {
-                Ok(Event::Start(_)) => depth += 1,
-                Ok(Event::End(_)) => depth -= 1,
-                Ok(Event::Eof) => break,
-                Ok(_) => {}
-                Err(e) => panic!("malformed XML at byte {}: {e}", reader.error_position()),
-            }
-        }
-        assert_eq!(depth, 0);
+        fmu_kit::description::check_well_formed(&model_description_xml()).unwrap();
     }
 
     #[test]

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use fmu_kit::description::first_difference;
 use ref_tire::model_description::{
     README_BEGIN, README_END, model_description_xml, readme_variable_table, variable_table_markdown,
 };
@@ -15,18 +16,9 @@ fn read(rel: &str) -> String {
 
 /// Panics with the first differing line of `committed` and `generated`.
 fn assert_same(what: &str, committed: &str, generated: &str) {
-    if committed == generated {
-        return;
+    if let Some((line, c, g)) = first_difference(committed, generated) {
+        panic!("{what} is stale; {REGENERATE}\nfirst difference at line {line}:\n  committed: {c}\n  generated: {g}");
     }
-    let (line, c, g) = committed
-        .lines()
-        .chain(std::iter::repeat("<end of file>"))
-        .zip(generated.lines().chain(std::iter::repeat("<end of file>")))
-        .enumerate()
-        .find(|(_, (c, g))| c != g)
-        .map(|(i, (c, g))| (i + 1, c, g))
-        .unwrap_or((0, "<line endings differ>", ""));
-    panic!("{what} is stale; {REGENERATE}\nfirst difference at line {line}:\n  committed: {c}\n  generated: {g}");
 }
 
 #[test]

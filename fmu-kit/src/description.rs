@@ -140,6 +140,42 @@ fn readme_table_span(readme: &str) -> Option<(usize, usize)> {
     Some((start, end))
 }
 
+/// The first line where a committed generated file and what the generator writes differ: its
+/// number (from 1) and both lines (`<end of file>` past the end of one; line 0 if only the line
+/// endings differ). `None` if they are equal.
+pub fn first_difference<'a>(committed: &'a str, generated: &'a str) -> Option<(usize, &'a str, &'a str)> {
+    if committed == generated {
+        return None;
+    }
+    let end = std::iter::repeat("<end of file>");
+    let lines = committed.lines().count().max(generated.lines().count());
+    let differing = committed.lines().chain(end.clone()).zip(generated.lines().chain(end)).take(lines);
+    Some(
+        differing
+            .enumerate()
+            .find(|(_, (c, g))| c != g)
+            .map_or((0, "<line endings differ>", ""), |(i, (c, g))| (i + 1, c, g)),
+    )
+}
+
+/// Checks that `xml` is well-formed: every element closed with its own name, comments valid.
+pub fn check_well_formed(xml: &str) -> Result<(), String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    reader.config_mut().check_comments = true;
+    reader.config_mut().check_end_names = true;
+    let mut depth = 0i32;
+    loop {
+        match reader.read_event() {
+            Ok(Event::Start(_)) => depth += 1,
+            Ok(Event::End(_)) => depth -= 1,
+            Ok(Event::Eof) => break,
+            Ok(_) => {}
+            Err(e) => return Err(format!("malformed XML at byte {}: {e}", reader.error_position())),
+        }
+    }
+    if depth == 0 { Ok(()) } else { Err(format!("{depth} elements are not closed")) }
+}
+
 fn guid_of<B>(info: &ModelInfo, vars: &[Variable<B>]) -> String {
     let content = render(info, vars, PLACEHOLDER_GUID);
     format!("{{{}}}", Uuid::new_v5(&Uuid::NAMESPACE_URL, content.as_bytes()).hyphenated())
@@ -392,20 +428,20 @@ mod tests {
 
     #[test]
     fn xml_is_well_formed() {
-        let xml = Generated::of(&info(), &table()).unwrap().xml;
-        let mut reader = quick_xml::Reader::from_str(&xml);
-        reader.config_mut().check_end_names = true;
-        let mut depth = 0i32;
-        loop {
-            match reader.read_event() {
-                Ok(Event::Start(_)) => depth += 1,
-                Ok(Event::End(_)) => depth -= 1,
-                Ok(Event::Eof) => break,
-                Ok(_) => {}
-                Err(e) => panic!("malformed XML at byte {}: {e}", reader.error_position()),
-            }
+        check_well_formed(&Generated::of(&info(), &table()).unwrap().xml).unwrap();
+        // The check can fail: an unclosed element, a mismatched end, a bad comment.
+        for bad in ["<a><b></b>", "<a></b>", "<a><!-- x -- y --></a>"] {
+            assert!(check_well_formed(bad).is_err(), "{bad}");
         }
-        assert_eq!(depth, 0);
+    }
+
+    #[test]
+    fn first_difference_names_the_line() {
+        assert_eq!(first_difference("a\nb\n", "a\nb\n"), None);
+        assert_eq!(first_difference("a\nb\nc", "a\nx\nc"), Some((2, "b", "x")));
+        assert_eq!(first_difference("a\nb", "a"), Some((2, "b", "<end of file>")));
+        // Same lines, other line endings: reported, not searched for forever.
+        assert_eq!(first_difference("a\r\nb\n", "a\nb"), Some((0, "<line endings differ>", "")));
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The committed generated files of the quarter car FMU must match what fmu-build writes from
 //! src/description.rs.
 
-use fmu_kit::description::{README_BEGIN, README_END, readme_variable_table};
+use fmu_kit::description::{README_BEGIN, README_END, first_difference, readme_variable_table};
 use std::path::Path;
 
 const REGENERATE: &str = "regenerate with `cargo run -p fmu-build -- --write-generated --model quarter-car`";
@@ -13,19 +13,9 @@ fn read(rel: &str) -> String {
 
 /// Panics with the first differing line of `committed` and `generated`.
 fn assert_same(what: &str, committed: &str, generated: &str) {
-    if committed == generated {
-        return;
+    if let Some((line, c, g)) = first_difference(committed, generated) {
+        panic!("{what} is stale; {REGENERATE}\nfirst difference at line {line}:\n  committed: {c}\n  generated: {g}");
     }
-    let end = std::iter::repeat("<end of file>");
-    let (line, c, g) = committed
-        .lines()
-        .chain(end.clone())
-        .zip(generated.lines().chain(end))
-        .enumerate()
-        .find(|(_, (c, g))| c != g)
-        .map(|(i, (c, g))| (i + 1, c, g))
-        .unwrap_or((0, "<line endings differ>", ""));
-    panic!("{what} is stale; {REGENERATE}\nfirst difference at line {line}:\n  committed: {c}\n  generated: {g}");
 }
 
 #[test]
