@@ -233,12 +233,9 @@ impl<M: FmuModel> Instance<M> {
     /// Reads Real values: every reference is checked before the model computes any.
     #[inline]
     pub fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        // No allocation: this is on every step's path.
-        let table = M::table();
+        // No allocation: this is on every step's path (the messages are built out of line).
         for &vr in vrs {
-            if !table.get(vr as usize).is_some_and(|var| matches!(var.kind, Kind::Real { .. })) {
-                return Self::typed(vr, FmiType::Real).map(|_| ());
-            }
+            Self::typed(vr, FmiType::Real)?;
         }
         self.model.get_reals(vrs, values)
     }

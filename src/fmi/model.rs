@@ -258,13 +258,6 @@ fn undo_step(tire: &mut RefTire, (time, inputs, rates): (f64, Inputs, Inputs)) {
     let _ = tire.set_input_rates(rates);
 }
 
-/// Whether `a` and `b` hold the same values, to the bit (signed zeros differ).
-fn same_bits(a: &Inputs, b: &Inputs) -> bool {
-    let bits = |i: &Inputs| [i.omega, i.contact_fz, i.contact_fx, i.hub_ax, i.hub_az].map(f64::to_bits);
-    // Folded with xor and or: a chain of == would become a call of memcmp.
-    bits(a).iter().zip(bits(b)).fold(0, |d, (x, y)| d | (x ^ y)) == 0
-}
-
 /// The field of `inputs` (or of their rates) that an input variable is bound to.
 fn input_field(inputs: &mut Inputs, binding: Binding) -> Option<&mut f64> {
     match binding {
@@ -331,10 +324,7 @@ impl FmuModel for TireModel {
         };
         let before = (tire.time(), *tire.inputs(), *tire.input_rates());
         tire.set_inputs(inputs).map_err(|e| e.to_string())?;
-        // The rates are zero on most steps: an unchanged set is skipped.
-        if !same_bits(tire.input_rates(), &self.input_rates) {
-            tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
-        }
+        tire.set_input_rates(self.input_rates).map_err(|e| e.to_string())?;
         tire.set_time(communication_point);
         // Above the critical speed with damping the response grows until the outputs overflow:
         // the core refuses such a step and keeps its state.

@@ -173,8 +173,7 @@ impl ModalState {
 
     /// y of mode n.
     pub fn y(&self, n: usize, basis: &Basis) -> C {
-        let (p, r) = self.held(n);
-        if basis.mode(n).is_some() { p + r } else { p }
+        self.get(n, basis).0
     }
 
     pub fn set(&mut self, n: usize, y: C, y_dot: C, basis: &Basis) {
@@ -325,8 +324,8 @@ impl OutputTable {
             // Re y = Re q1 + Re q2, Im y = Im q1 + Im q2, y' = nu_1 q1 + nu_2 q2.
             Some(e) => {
                 let on = |nu: C| [d[0] + d[2] * nu.re + d[3] * nu.im, d[1] - d[2] * nu.im + d[3] * nu.re];
-                let ([a, b], [c, e]) = (on(e.nu[0]), on(e.nu[1]));
-                [a, b, c, e]
+                let ([q1_re, q1_im], [q2_re, q2_im]) = (on(e.nu[0]), on(e.nu[1]));
+                [q1_re, q1_im, q2_re, q2_im]
             }
             None => d,
         };
