@@ -55,7 +55,7 @@ STOP = 0.256  # s: the cleat (reached at 58 ms, crossed in 17.5 ms) and three wh
 TIRE_RING_R = tire_description().start("ring.r")
 TIRE_RING_RHO = tire_description().start("ring.rho")
 TIRE_RING_A = tire_description().start("ring.A")
-RING_MASS = 2.0 * math.pi * TIRE_RING_R * TIRE_RING_RHO * TIRE_RING_A  # 6.5325 kg, as Rust's
+RING_MASS = 2.0 * math.pi * TIRE_RING_R * (TIRE_RING_RHO * TIRE_RING_A)  # 6.5325 kg, TireParameters::ring_mass's order
 
 GRAVITY = 9.81
 OMEGA = 60.0  # rad/s: 17.1 m/s road speed

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from half-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{65463681-e67a-5651-a3fa-3276b2b1f927}" description="A pitch-plane half car (body bounce and pitch, front and rear hubs) driven by two road-mode tire FMUs&apos; axle forces" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{2384e894-6c2f-5345-b8ad-a8cf9b6003e2}" description="A pitch-plane half car (body bounce and pitch, front and rear hubs) driven by two road-mode tire FMUs&apos; axle forces" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="half_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -81,7 +81,7 @@
       <Real unit="kg" start="28.46749789983153"/>
     </ScalarVariable>
     <ScalarVariable name="ring.m" valueReference="12" description="The tires&apos; ring mass 2 pi r rho A, for the static wheel loads only (= the tires&apos;)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="6.532502100168473"/>
+      <Real unit="kg" start="6.532502100168472"/>
     </ScalarVariable>
     <ScalarVariable name="ring.r" valueReference="13" description="Tire radius r, hub centre to the undeformed tread (= the tires&apos; ring.r): equilibrium and wheel.omega" causality="parameter" variability="fixed">
       <Real unit="m" start="0.285"/>

@@ -6,6 +6,7 @@
 //! the package fields below are literals that the crate's tests check against Cargo.toml.
 
 use fmu_kit::{Causality, DefaultExperiment, Kind, ModelInfo, TableBuilder, Unit, Variable};
+use half_car::{HalfCarParameters, PerAxle};
 
 /// One of the two axles: the variable prefix `front.` or `rear.`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -109,18 +110,11 @@ pub const INFO: ModelInfo<'static> = ModelInfo {
     state_magic: *b"HCARFMU\0",
 };
 
-/// Start value of `ring.m`: 2 pi r rho A of the default tire (r = 0.285 m, rho = 2280 kg/m^3,
-/// A = 0.0016 m^2), 6.5325 kg; the same product as `quarter_car::DEFAULT_RING_MASS`.
-pub const RING_M_START: f64 = 2.0 * std::f64::consts::PI * 0.285 * 2280.0 * 0.0016;
-
-/// Start values of `front.hub.m`, `rear.hub.m`: 40 and 35 kg unsprung in all, less the ring.
-pub const FRONT_HUB_M_START: f64 = 40.0 - RING_M_START;
-pub const REAR_HUB_M_START: f64 = 35.0 - RING_M_START;
-
 /// Start values of the inputs `front.axle.Fz`, `rear.axle.Fz`: the defaults' static axle forces
-/// m_b g (b, a) / L + m_u g, in half_car's order of operations (so equal to the last bit).
-pub const FRONT_AXLE_FZ_START: f64 = 600.0 * 9.81 / (1.2 + 1.5) * 1.5 + FRONT_HUB_M_START * 9.81;
-pub const REAR_AXLE_FZ_START: f64 = 600.0 * 9.81 / (1.2 + 1.5) * 1.2 + REAR_HUB_M_START * 9.81;
+/// m_b g (b, a) / L + m_u g (`HalfCarParameters::static_axle_forces`).
+pub fn axle_fz_start() -> PerAxle {
+    HalfCarParameters::default().static_axle_forces()
+}
 
 /// Start values of `front.tire.static_deflection`, `rear.tire.static_deflection` [m]: about the
 /// REF ring's static deflection under the defaults' wheel loads (3662.4 N, 2959.35 N) taken as
@@ -146,7 +140,10 @@ pub fn variables() -> Vec<Variable<Binding>> {
     let k = per_axle(2.0e4, 2.2e4);
     let c = per_axle(1500.0, 1400.0);
     let l0 = per_axle(0.45, 0.40);
-    let hub_m = per_axle(FRONT_HUB_M_START, REAR_HUB_M_START);
+    // The unsprung masses, ring mass and radius are the physics crate's defaults, which take the
+    // ring's from the ring crate.
+    let defaults = HalfCarParameters::default();
+    let hub_m = per_axle(defaults.hub_mass.front, defaults.hub_mass.rear);
     for axle in Axle::BOTH {
         let name = |n: &str| format!("{}.{n}", axle.prefix());
         let which = axle.prefix();
@@ -169,9 +166,9 @@ pub fn variables() -> Vec<Variable<Binding>> {
         t.push(format!("{}.hub.m", axle.prefix()), Parameter, real("kg", hub_m(axle)), B::HubMass(axle), text);
     }
     let ring_m = "The tires' ring mass 2 pi r rho A, for the static wheel loads only (= the tires')";
-    t.push("ring.m", Parameter, real("kg", RING_M_START), B::RingMass, ring_m);
+    t.push("ring.m", Parameter, real("kg", defaults.ring_mass), B::RingMass, ring_m);
     let ring_r = "Tire radius r, hub centre to the undeformed tread (= the tires' ring.r): equilibrium and wheel.omega";
-    t.push("ring.r", Parameter, real("m", 0.285), B::Radius, ring_r);
+    t.push("ring.r", Parameter, real("m", defaults.radius), B::Radius, ring_r);
     t.push("gravity", Parameter, real("m/s2", 9.81), B::Gravity, "Gravitational acceleration, acting in -z");
     let speed = "Forward speed v (ISO 8855 x): the rate of body.x and of the hubs' road coordinates";
     t.push("speed", Parameter, real("m/s", 20.0), B::Speed, speed);
@@ -209,7 +206,8 @@ pub fn variables() -> Vec<Variable<Binding>> {
         let text = format!("Static {p} wheel load on the road, {p}.axle.Fz0 + ring.m gravity");
         t.push(format!("{p}.contact.Fz0"), CalculatedParameter, calculated("N"), B::StaticContactFz(axle), text);
     }
-    let axle_fz = per_axle(FRONT_AXLE_FZ_START, REAR_AXLE_FZ_START);
+    let static_axle = axle_fz_start();
+    let axle_fz = per_axle(static_axle.front, static_axle.rear);
     for axle in Axle::BOTH {
         let p = axle.prefix();
         let text = format!("Force of the {p} tire on the {p} hub, z up (the {p} tire's axle.Fz)");

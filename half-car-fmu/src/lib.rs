@@ -55,7 +55,8 @@ pub fn default_parameters() -> HalfCarParameters {
 
 /// The inputs' start values (rates 0: the inputs are held over a step).
 pub fn default_inputs() -> Inputs {
-    Inputs { front_fz: description::FRONT_AXLE_FZ_START, rear_fz: description::REAR_AXLE_FZ_START, ..Inputs::default() }
+    let axle_fz = description::axle_fz_start();
+    Inputs { front_fz: axle_fz.front, rear_fz: axle_fz.rear, ..Inputs::default() }
 }
 
 /// How the car starts: `init.equilibrium` and what the equilibrium needs of the tires and road.

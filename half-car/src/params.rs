@@ -1,6 +1,6 @@
 //! Parameters of the half car, with their validation and the static loads.
 
-use quarter_car::DEFAULT_RING_MASS;
+use ref_ring::TireParameters;
 use std::fmt;
 
 /// A value for each axle: front and rear.
@@ -68,12 +68,13 @@ impl Default for HalfCarParameters {
     ///   behind the CG.
     /// - c_f = 1500, c_r = 1400 N s/m: 0.29 of critical at each end.
     /// - l0_f = 0.45 m, l0_r = 0.40 m: the static body-to-hub heights 0.287 m and 0.281 m.
-    /// - m_uf = 40 kg, m_ur = 35 kg unsprung in all, less the tire's ring (DEFAULT_RING_MASS,
+    /// - m_uf = 40 kg, m_ur = 35 kg unsprung in all, less the tire's ring (`TireParameters::ring_mass`,
     ///   6.53 kg, carried by the tire FMU).
     /// - r = 0.285 m: the tire's `ring.r`. v = 20 m/s (72 km/h). g = 9.81 m/s^2.
     /// - x_s = -0.15 m: the front seats near mid-wheelbase, 1.35 m behind the front axle (an
     ///   estimate: take it from the car's package drawing).
     fn default() -> Self {
+        let tire = TireParameters::default();
         Self {
             body_mass: 600.0,
             pitch_inertia: 1000.0,
@@ -82,9 +83,9 @@ impl Default for HalfCarParameters {
             suspension_stiffness: PerAxle::new(2.0e4, 2.2e4),
             suspension_damping: PerAxle::new(1500.0, 1400.0),
             suspension_length: PerAxle::new(0.45, 0.40),
-            hub_mass: PerAxle::new(40.0 - DEFAULT_RING_MASS, 35.0 - DEFAULT_RING_MASS),
-            ring_mass: DEFAULT_RING_MASS,
-            radius: 0.285,
+            hub_mass: PerAxle::new(40.0 - tire.ring_mass(), 35.0 - tire.ring_mass()),
+            ring_mass: tire.ring_mass(),
+            radius: tire.radius,
             gravity: 9.81,
             speed: 20.0,
             seat_x: -0.15,
@@ -229,7 +230,8 @@ mod tests {
         let p = HalfCarParameters::default();
         p.validate().unwrap();
         // The ring mass is the tire's, not a copy: 40 kg unsprung in all at the front.
-        assert_eq!(p.ring_mass, DEFAULT_RING_MASS);
+        let tire = TireParameters::default();
+        assert_eq!((p.ring_mass, p.radius), (tire.ring_mass(), tire.radius));
         assert!((p.hub_mass.front + p.ring_mass - 40.0).abs() < 1e-12);
         // The loads carry the whole half car; rounding of sums of ~3e3 N: 1e-11 N.
         let total = (p.body_mass + p.hub_mass.front + p.hub_mass.rear + 2.0 * p.ring_mass) * p.gravity;

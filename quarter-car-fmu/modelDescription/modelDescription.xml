@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from quarter-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{0d6548c7-fd61-533d-926a-c1d389348eba}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{2347a12e-fa13-540b-b047-56374d4b0a62}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quarter_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -42,7 +42,7 @@
       <Real unit="kg" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="ring.m" valueReference="2" description="The tire&apos;s ring mass 2 pi r rho A, for the static balance only" causality="parameter" variability="fixed">
-      <Real unit="kg" start="6.532502100168473"/>
+      <Real unit="kg" start="6.532502100168472"/>
     </ScalarVariable>
     <ScalarVariable name="ring.r" valueReference="3" description="Tire radius r, hub centre to the undeformed contact point (= the tire&apos;s ring.r)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.285"/>

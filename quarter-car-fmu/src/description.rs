@@ -89,10 +89,6 @@ pub const INFO: ModelInfo<'static> = ModelInfo {
     state_magic: *b"QCARFMU\0",
 };
 
-/// Start value of `ring.m`: 2 pi r rho A of the default tire (r = 0.285 m, rho = 2280 kg/m^3,
-/// A = 0.0016 m^2), 6.5325 kg; the same product as `quarter_car::DEFAULT_RING_MASS`.
-pub const RING_M_START: f64 = 2.0 * std::f64::consts::PI * 0.285 * 2280.0 * 0.0016;
-
 /// Start value of the input `axle.Fz`: the static axle force (body.m + hub.m) gravity of the
 /// defaults, (300 + 30) 9.81 N.
 pub const AXLE_FZ_START: f64 = 3237.3;
@@ -115,14 +111,17 @@ pub fn variables() -> Vec<Variable<Binding>> {
     use Causality::*;
     let real = |unit, start: f64| Kind::Real { unit, start: Some(start) };
     let calculated = |unit| Kind::Real { unit, start: None };
+    // The start values of the tire's ring.m and ring.r: the quarter car's defaults, which are
+    // the ring crate's (2 pi r rho A = 6.5325 kg, r = 0.285 m).
+    let defaults = quarter_car::QuarterCarParameters::default();
     let mut t = TableBuilder::new();
     t.push("body.m", Parameter, real("kg", 300.0), B::BodyMass, "Sprung (body) mass m_s");
     let hub_m = "Hub (unsprung) mass m_h, without the tire's ring";
     t.push("hub.m", Parameter, real("kg", 30.0), B::HubMass, hub_m);
     let ring_m = "The tire's ring mass 2 pi r rho A, for the static balance only";
-    t.push("ring.m", Parameter, real("kg", RING_M_START), B::RingMass, ring_m);
+    t.push("ring.m", Parameter, real("kg", defaults.ring_mass), B::RingMass, ring_m);
     let ring_r = "Tire radius r, hub centre to the undeformed contact point (= the tire's ring.r)";
-    t.push("ring.r", Parameter, real("m", 0.285), B::Radius, ring_r);
+    t.push("ring.r", Parameter, real("m", defaults.radius), B::Radius, ring_r);
     t.push("suspension.k", Parameter, real("N/m", 2.0e4), B::SuspensionStiffness, "Suspension stiffness k_s");
     t.push("suspension.c", Parameter, real("N.s/m", 1500.0), B::SuspensionDamping, "Suspension damping c_s");
     let l0 = "Free length of the suspension spring (body.z - hub.z unloaded)";

@@ -21,5 +21,7 @@ pub mod params;
 pub mod road;
 
 pub use car::{Equilibrium, Inputs, Outputs, QuarterCar, QuarterCarError, State, contact_force};
-pub use params::{ContactModel, DEFAULT_RING_MASS, Parameter, ParameterError, QuarterCarParameters};
+pub use params::{
+    ContactModel, Parameter, ParameterError, QuarterCarParameters, default_ring_mass, default_ring_radius,
+};
 pub use road::{ProfileKind, RoadProfile};

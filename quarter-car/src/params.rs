@@ -1,7 +1,7 @@
 //! Parameters of the quarter car, the contact and the road, with their validation.
 
 use crate::road::{ProfileKind, RoadProfile};
-use std::f64::consts::PI;
+use ref_ring::TireParameters;
 use std::fmt;
 
 /// Parameters of the quarter car. Heights are measured upward (ISO 8855 z) from the road datum,
@@ -74,9 +74,15 @@ impl ContactModel {
     }
 }
 
-/// 2 pi r rho A of the tire's default ring (ref_tire's `TireParameters::default()`: r = 0.285 m,
-/// rho = 2280 kg/m^3, A = 0.0016 m^2): 6.5325 kg.
-pub const DEFAULT_RING_MASS: f64 = 2.0 * PI * 0.285 * 2280.0 * 0.0016;
+/// 2 pi r rho A of the tire's default ring (`ref_ring::TireParameters::default()`): 6.5325 kg.
+pub fn default_ring_mass() -> f64 {
+    TireParameters::default().ring_mass()
+}
+
+/// The tire's default radius r (`ref_ring::TireParameters::default()`): 0.285 m.
+pub fn default_ring_radius() -> f64 {
+    TireParameters::default().radius
+}
 
 impl Default for QuarterCarParameters {
     /// A mid-size passenger car on 195/70R14 tires (the paper's tire):
@@ -105,13 +111,13 @@ impl Default for QuarterCarParameters {
         Self {
             body_mass: 300.0,
             hub_mass: 30.0,
-            ring_mass: DEFAULT_RING_MASS,
+            ring_mass: default_ring_mass(),
             suspension_stiffness: 2.0e4,
             suspension_damping: 1500.0,
             suspension_length: 0.3,
             gravity: 9.81,
             omega: 60.0,
-            radius: 0.285,
+            radius: default_ring_radius(),
             contact_stiffness: 3.5e6,
             contact_damping: 200.0,
             road: RoadProfile::default(),
@@ -273,6 +279,9 @@ mod tests {
         let p = QuarterCarParameters::default();
         p.validate().unwrap();
         assert!((p.ring_mass - 6.5325).abs() < 1e-4);
+        // The tire's own values, to the bit: not copies that could drift.
+        let tire = TireParameters::default();
+        assert_eq!((p.ring_mass, p.radius), (tire.ring_mass(), tire.radius));
         assert!((p.static_contact_force() - 3301.38).abs() < 0.01, "{}", p.static_contact_force());
     }
 

@@ -23,7 +23,7 @@
       <InitialValues>
         <InitialValue variable="body.m"><Real value="300.0"/></InitialValue>
         <InitialValue variable="hub.m"><Real value="30.0"/></InitialValue>
-        <InitialValue variable="ring.m"><Real value="6.532502100168473"/></InitialValue>
+        <InitialValue variable="ring.m"><Real value="6.532502100168472"/></InitialValue>
         <InitialValue variable="ring.r"><Real value="0.285"/></InitialValue>
         <InitialValue variable="suspension.k"><Real value="20000.0"/></InitialValue>
         <InitialValue variable="suspension.c"><Real value="1500.0"/></InitialValue>
