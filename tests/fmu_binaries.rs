@@ -6,8 +6,9 @@
 //!   x86-64 Linux from glibc 2.17 on.
 //! - fmu-build is reproducible: after a rebuild of the binary (its crate's source touched) it
 //!   writes the same bytes, and neither the binary nor modelDescription.xml holds a path of this
-//!   machine or a time. Cost: one release rebuild of each FMU crate, for the host (its describe
-//!   binary) and for the FMU (about 1 minute for the tire and 15 s for the quarter car on 2 cores).
+//!   machine or a time. Cost: two release rebuilds of each FMU crate (for the host, its describe
+//!   binary, and for the FMU), dependencies cached: 207 s for both models on a 2-core machine
+//!   shared with other builds (load 17).
 
 use std::collections::BTreeMap;
 use std::fs::{self, File};

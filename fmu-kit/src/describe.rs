@@ -2,8 +2,9 @@
 //! ([`Description`]) for fmu-build, which packs them with the cdylib. fmu-build so never links a
 //! model's library (each defines the 44 `fmi2*` symbols; two in one binary do not link).
 //!
-//! A model's crate has `src/bin/describe.rs` (a `[[bin]]` named `<package>-describe`) with a unit
-//! type implementing [`Describe`] and `fn main() -> ExitCode { fmu_kit::describe::main::<T>() }`.
+//! A model's crate has `src/bin/describe.rs` (a `[[bin]]` with a name of its own in the workspace,
+//! as `ref-tire-describe`) with a unit type implementing [`Describe`] and
+//! `fn main() -> ExitCode { fmu_kit::describe::main::<T>() }`.
 //! The binary takes no argument, or `--params FILE` for the FMU of a parameter file
 //! ([`Describe::with_parameter_file`]). Its notes go to stderr; on failure it prints the message
 //! alone on stderr and exits with 1.
