@@ -25,6 +25,7 @@ pub enum Range {
 }
 
 impl Range {
+    /// Whether `value` is finite and in the range.
     pub fn allows(self, value: f64) -> bool {
         value.is_finite()
             && match self {
@@ -262,11 +263,6 @@ impl Parameter {
     pub fn symbol(self) -> &'static str {
         self.spec().symbol
     }
-
-    /// The spec of the FMU variable or parameter-file field `name` (public parameters only).
-    pub fn named(name: &str) -> Option<&'static ParameterSpec> {
-        PARAMETERS.iter().find(|s| s.public && s.name == name)
-    }
 }
 
 #[cfg(test)]
@@ -284,8 +280,6 @@ mod tests {
             // A top-level name of the files must not also be a group.
             assert!(PARAMETERS.iter().all(|o| !o.name.starts_with(&format!("{}.", spec.name))), "{}", spec.name);
         }
-        assert_eq!(Parameter::named("ring.EI").unwrap().parameter, Parameter::BendingStiffness);
-        assert!(Parameter::named("damping.c_w").is_none(), "not public");
     }
 
     #[test]
