@@ -22,6 +22,8 @@ ROOT = Path(__file__).resolve().parents[2]
 # The generated model descriptions (fmu-build writes them; tests/generated_files.rs keeps them current).
 TIRE_DESCRIPTION = ROOT / "modelDescription" / "modelDescription.xml"
 QUARTER_CAR_DESCRIPTION = ROOT / "quarter-car-fmu" / "modelDescription" / "modelDescription.xml"
+HALF_CAR_DESCRIPTION = ROOT / "half-car-fmu" / "modelDescription" / "modelDescription.xml"
+ROAD_TIRE_DESCRIPTION = ROOT / "road-tire-fmu" / "modelDescription" / "modelDescription.xml"
 EXAMPLES_DIR = ROOT / "target" / "release" / "examples"
 
 # FMI 2.0 (2.2.2) BaseUnit exponents, in the standard's order.
@@ -125,6 +127,16 @@ def tire_description() -> ModelDescription:
 def quarter_car_description() -> ModelDescription:
     """The quarter-car FMU's (quarter-car-fmu/modelDescription/modelDescription.xml)."""
     return read_model_description(QUARTER_CAR_DESCRIPTION)
+
+
+def half_car_description() -> ModelDescription:
+    """The half-car FMU's (half-car-fmu/modelDescription/modelDescription.xml)."""
+    return read_model_description(HALF_CAR_DESCRIPTION)
+
+
+def road_tire_description() -> ModelDescription:
+    """The road-mode tire FMU's (road-tire-fmu/modelDescription/modelDescription.xml)."""
+    return read_model_description(ROAD_TIRE_DESCRIPTION)
 
 
 # --------------------------------------------------------------------------------------------

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The half-car system (the half-car FMU on two instances of the road-mode tire FMU) as system
+files, from one source of truth.
+
+    .venv/bin/python scripts/half_car_system.py           # (re)write systems/half-car/*
+    .venv/bin/python scripts/half_car_system.py --check   # exit 1 if the committed files are stale
+    .venv/bin/python scripts/half_car_system.py --pack    # also target/ssp/half_car.ssp and
+                                                          # target/osp/half-car/ (files + FMUs)
+
+Components: `car` (half_car.fmu), `front` and `rear` (both ref_tire_road.fmu, one FMU file, two
+instances). Each tire gets its axle's hub outputs (hub.x, hub.z, hub.vx, hub.vz, hub.ax, hub.az and
+wheel.omega -> omega) and returns axle.Fz to the car's front.axle.Fz / rear.axle.Fz. Both tires
+read the same road file (`road.file`; empty = the flat road, as committed: the car then stays at
+rest, a check of the start). The files are written by scripts/reftire/system.py, as the quarter
+car's (scripts/cosim_system.py).
+
+The start is the static equilibrium on a flat road at height 0: the car places itself on the
+tires' static deflections (front/rear.tire.static_deflection), and each tire settles its ring
+under the hub height it starts at (init.equilibrium). The deflections are the road tire's, not the
+half car's point-load estimates: the hub height at which the settled tire's axle.Fz equals the
+car's static axle force (front/rear.axle.Fz0), solved with the tire FMU (`static_deflection` in
+scripts/ride_study.py; tests/python/test_ride.py checks the constants below against it). The
+tires' input start values are the car's outputs at that equilibrium (hub.x = body.a and -body.b,
+hub.z = ring.r - deflection, hub.vx = speed, omega = speed / ring.r), so the tires settle at the
+right height whatever the master propagates during initialization.
+
+`components(...)` gives the same description for another speed, road or tire: scripts/ride_study.py
+runs every point of its grid from it.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from reftire.fmu import half_car_description, road_tire_description  # noqa: E402
+from reftire.system import Components, System  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+SYSTEM_DIR = ROOT / "systems" / "half-car"
+FMU_DIR = ROOT / "target" / "fmu"
+SSP_OUT = ROOT / "target" / "ssp" / "half_car.ssp"
+OSP_OUT_DIR = ROOT / "target" / "osp" / "half-car"
+CAR_FMU, TIRE_FMU = "half_car.fmu", "ref_tire_road.fmu"
+AXLES = ("front", "rear")
+
+# s: the communication step. The half car is exact for held axle forces and the tire substeps at
+# its contact.h = 2.5e-4 s; what H sets is the coupling error of holding axle.Fz over a step
+# (first order in H; docs/ride.md, "Step").
+STEP = 2.5e-4
+STOP = 2.0  # s: the default experiment (the study sets its own stop per run)
+SPEED = 20.0  # m/s: the half car's default
+
+# The tires' defaults that the car must copy (ring.m = 2 pi r rho A in the car's own order of
+# operations, as scripts/cosim_system.py does for the quarter car).
+TIRE = road_tire_description()
+CAR = half_car_description()
+GRAVITY = TIRE.start("gravity")
+
+# The road tire's static deflections under the car's static axle forces (3598.32 N and 2895.27 N
+# for the defaults), measured with the tire FMU: the settled axle.Fz at ring.r - deflection is
+# the axle force to 1e-8 N. (The car's own start values, 10.56 / 8.54 mm, are point-load
+# estimates; the road tire's patch is softer.)
+STATIC_DEFLECTION = {"front": 0.01789336055602892, "rear": 0.015327824362155783}
+
+HUB_SIGNALS = ("hub.x", "hub.z", "hub.vx", "hub.vz", "hub.ax", "hub.az")
+
+
+def ring_mass(r: float, rho: float, a: float) -> float:
+    return 2.0 * math.pi * r * rho * a
+
+
+def components(
+    speed: float = SPEED,
+    road_file: str = "",
+    deflection: dict[str, float] | None = None,
+    tire: dict[str, tuple[str, object]] | None = None,
+) -> Components:
+    """The system's components for a speed [m/s], a road file (both tires; "" = flat), the static
+    deflections [m] of the tire (default: STATIC_DEFLECTION) and tire parameters {name: (type,
+    value)} beyond the FMU's defaults (a parameter file's)."""
+    deflection = STATIC_DEFLECTION if deflection is None else deflection
+    tire = dict(tire or {})
+    start = {n: (tire[n][1] if n in tire else TIRE.start(n)) for n in ("ring.r", "ring.rho", "ring.A")}
+    r = float(start["ring.r"])
+    car: dict[str, tuple[str, object]] = {
+        "speed": ("Real", float(speed)),
+        "ring.m": ("Real", ring_mass(r, float(start["ring.rho"]), float(start["ring.A"]))),
+        "ring.r": ("Real", r),
+        "gravity": ("Real", GRAVITY),
+        "init.equilibrium": ("Boolean", True),
+    }
+    for axle in AXLES:
+        car[f"{axle}.tire.static_deflection"] = ("Real", float(deflection[axle]))
+        car[f"{axle}.road.z0"] = ("Real", 0.0)
+    out: Components = {"car": (CAR_FMU, car)}
+    hub_x = {"front": CAR.start("body.a"), "rear": -CAR.start("body.b")}
+    for axle in AXLES:
+        values: dict[str, tuple[str, object]] = dict(tire)
+        values.update(
+            {
+                "gravity": ("Real", GRAVITY),
+                "init.equilibrium": ("Boolean", True),
+                "road.file": ("String", road_file),
+                # Input start values: the car's outputs at its equilibrium.
+                "hub.x": ("Real", float(hub_x[axle])),
+                "hub.z": ("Real", r - float(deflection[axle])),
+                "hub.vx": ("Real", float(speed)),
+                "omega": ("Real", float(speed) / r),
+            }
+        )
+        out[axle] = (TIRE_FMU, values)
+    return out
+
+
+CONNECTIONS = [(("car", f"{axle}.{s}"), (axle, s)) for axle in AXLES for s in HUB_SIGNALS]
+CONNECTIONS += [(("car", f"{axle}.wheel.omega"), (axle, "omega")) for axle in AXLES]
+CONNECTIONS += [((axle, "axle.Fz"), ("car", f"{axle}.axle.Fz")) for axle in AXLES]
+
+EXTRA_OUTPUTS = {
+    "car": ["seat.az", "body.z", "body.az", "body.pitch", "body.pitch_acceleration", "front.suspension.F",
+            "rear.suspension.F"],
+    "front": ["axle.Fx", "contact.Fz", "contact.penetration", "road.z"],
+    "rear": ["axle.Fx", "contact.Fz", "contact.penetration", "road.z"],
+}
+
+
+def system(comps: Components | None = None) -> System:
+    return System(
+        name="half-car",
+        description="Half car (pitch plane) on two road-mode REF tires, one FMU, two instances",
+        generator="scripts/half_car_system.py",
+        components=components() if comps is None else comps,
+        connections=CONNECTIONS,
+        extra_outputs=EXTRA_OUTPUTS,
+        descriptions={"car": half_car_description, "front": road_tire_description, "rear": road_tire_description},
+        step=STEP,
+        stop=STOP,
+        system_dir=SYSTEM_DIR,
+        ssp_out=SSP_OUT,
+        osp_out_dir=OSP_OUT_DIR,
+        build_hint="`cargo run --release -p fmu-build -- --model half-car` and `... --model ref-tire-road`",
+    )
+
+
+SYSTEM = system()
+
+
+def main(argv=None) -> int:
+    return SYSTEM.main(argv, __doc__, ROOT, FMU_DIR)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
