@@ -118,7 +118,14 @@ def read_variant(cli: Path, path: Path) -> dict[str, tuple[str, object]]:
     and is not passed."""
     proc = subprocess.run([str(cli), "frequencies", str(path), "--json"], capture_output=True, text=True)
     if proc.returncode != 0:
-        raise ValueError(proc.stderr.strip().removeprefix("ref-tire: error: "))
+        message = " ".join(proc.stderr.strip().removeprefix("ref-tire: error: ").split())
+        try:
+            measured = "base" in json.loads(Path(path).read_text())
+        except (OSError, ValueError):
+            measured = False
+        if measured:
+            message += " (a measured-frequency file: `ref-tire identify` makes a tire parameter file of it)"
+        raise ValueError(message)
     doc = json.loads(Path(path).read_text())
     tire = road_tire_description()
     out: dict[str, tuple[str, object]] = {}
@@ -166,7 +173,7 @@ def tasks(args, cli: Path, out: Path) -> list[dict]:
         try:
             variants[name] = read_variant(cli, Path(path))
         except (ValueError, OSError, KeyError) as e:
-            variants[name] = f"variant {path}: {e}"
+            variants[name] = str(e)
     statics: dict[str, dict | str] = {}
     for name, tire in variants.items():
         if isinstance(tire, str):
@@ -177,7 +184,7 @@ def tasks(args, cli: Path, out: Path) -> list[dict]:
             fz0 = ride.static_axle_forces(args.car_fmu, ring=ring)
             statics[name] = {a: ride.static_deflection(args.tire_fmu, fz0[a], tire) for a in hs.AXLES}
         except ride.RunError as e:
-            statics[name] = f"variant {name}: statics: {e}"
+            statics[name] = f"{name}: the static deflections: {e}"
     out_tasks = []
     for v in args.speeds:
         for c in args.classes:
@@ -338,7 +345,7 @@ def plot(out: Path, results: list[dict], t_start: Callable[[float], float]) -> l
                 top = max(top, *ys)
                 ax.plot(xs, ys, styles[vi % 4], marker="o", color=colors[ci % len(colors)], label=f"class {c}, {v}")
     for lo, hi, label in COMFORT_SCALE[:4]:
-        if lo < max(top, 0.7) * 1.1:
+        if 0 < lo < max(top, 0.7) * 1.1:
             ax.axhline(lo, color="0.6", lw=0.6)
             ax.text(ax.get_xlim()[0] if ok else 0, lo, f" {lo} ({label} from here)", fontsize=6, va="bottom",
                     color="0.4")

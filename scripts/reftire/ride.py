@@ -32,6 +32,8 @@ from . import comfort
 
 AXLES = ("front", "rear")
 HUB_SIGNALS = ("hub.x", "hub.z", "hub.vx", "hub.vz", "hub.ax", "hub.az")
+TIRE_INPUTS = (*HUB_SIGNALS, "omega")
+TIRE_OUTPUTS = ("axle.Fz", "axle.Fx", "axle.My", "contact.Fz", "contact.x", "contact.penetration", "road.z")
 # The time series of a run: name -> (component, variable).
 SERIES = {
     "seat_az": ("car", "seat.az"),
@@ -216,11 +218,14 @@ def static_deflection(tire_fmu: Path, axle_force: float, tire: dict | None = Non
     raise RunError(f"static_deflection: no deflection gives axle.Fz = {axle_force} N (last {d1} m, off {f1} N)")
 
 
-def run(setup: RideSetup, components: dict, record_inputs: bool = False) -> dict[str, np.ndarray]:
+def run(setup: RideSetup, components: dict, record_inputs: bool = False, car_outputs: Sequence[str] = ()
+        ) -> dict[str, np.ndarray]:
     """One run from 0 to setup.stop. components: the system's {name: (fmu, {variable: (type,
     value)})} (scripts/half_car_system.py `components`). Returns {"time": t_k, k = 0 .. n, and each
-    SERIES}; with record_inputs also "<tire>.<input>" (what was set on each tire before each step)
-    and "<tire>.<output>" for axle.Fz, axle.Fx, contact.Fz, road.z after each step."""
+    SERIES}, and "car.<name>" for each of car_outputs; with record_inputs also "<tire>.<input>"
+    (what was set on each tire before each step), "<tire>.init_inputs" (the hub inputs set in
+    Initialization Mode, in the order of HUB_SIGNALS + omega) and "<tire>.<output>" for TIRE_OUTPUTS
+    at each communication point."""
     h = setup.step
     n = round(setup.stop / h)
     if not (h > 0 and n >= 1 and math.isfinite(setup.stop)):
@@ -235,7 +240,8 @@ def run(setup: RideSetup, components: dict, record_inputs: bool = False) -> dict
         car.call("fmi2SetupExperiment", lambda: car.slave.setupExperiment(startTime=0.0))
         car.call("fmi2EnterInitializationMode", car.slave.enterInitializationMode)
         car.call("fmi2ExitInitializationMode", car.slave.exitInitializationMode)
-        tire_in = [*HUB_SIGNALS, "omega"]
+        tire_in = list(TIRE_INPUTS)
+        init_inputs: dict[str, list[float]] = {}
         car_out = {a: car.refs([f"{a}.{s}" for s in HUB_SIGNALS] + [f"{a}.wheel.omega"]) for a in AXLES}
         for a in AXLES:
             t = inst[a]
@@ -244,13 +250,16 @@ def run(setup: RideSetup, components: dict, record_inputs: bool = False) -> dict
             t.call("fmi2SetupExperiment", lambda t=t: t.slave.setupExperiment(startTime=0.0))
             t.call("fmi2EnterInitializationMode", t.slave.enterInitializationMode)
             hub = car.slave.getReal(car_out[a])
+            init_inputs[a] = hub
             t.call("setting the hub inputs", lambda t=t, hub=hub: t.slave.setReal(t.refs(tire_in), hub))
             t.call("fmi2ExitInitializationMode", t.slave.exitInitializationMode)
         tire_in_refs = {a: inst[a].refs(tire_in) for a in AXLES}
         fz_ref = {a: inst[a].refs(["axle.Fz"]) for a in AXLES}
         car_fz = car.refs([f"{a}.axle.Fz" for a in AXLES])
         car_rec = car.refs(["seat.az", "body.pitch_acceleration"])
-        extra = ["axle.Fz", "axle.Fx", "contact.Fz", "road.z"]
+        more_refs = car.refs(list(car_outputs))
+        more = np.empty((n + 1, len(more_refs)))
+        extra = list(TIRE_OUTPUTS)
         extra_refs = {a: inst[a].refs(extra) for a in AXLES}
         out = np.empty((n + 1, 4))
         ins = {a: np.empty((n, len(tire_in))) for a in AXLES} if record_inputs else {}
@@ -263,6 +272,8 @@ def run(setup: RideSetup, components: dict, record_inputs: bool = False) -> dict
             out[k, :2] = get_c(car_rec)
             out[k, 2] = get_f(fz_ref["front"])[0]
             out[k, 3] = get_r(fz_ref["rear"])[0]
+            if more_refs:
+                more[k] = get_c(more_refs)
             if record_inputs:
                 for a in AXLES:
                     outs[a][k] = inst[a].slave.getReal(extra_refs[a])
@@ -288,8 +299,10 @@ def run(setup: RideSetup, components: dict, record_inputs: bool = False) -> dict
             raise RunError(f"{list(SERIES)[j]} is not finite at t = {k * h} s")
         result = {"time": np.arange(n + 1) * h}
         result.update({name: out[:, j] for j, name in enumerate(SERIES)})
+        result.update({f"car.{name}": more[:, j] for j, name in enumerate(car_outputs)})
         for a in AXLES:
             if record_inputs:
+                result[f"{a}.init_inputs"] = np.array(init_inputs[a])
                 result.update({f"{a}.{s}": ins[a][:, j] for j, s in enumerate(tire_in)})
                 result.update({f"{a}.{s}": outs[a][:, j] for j, s in enumerate(extra)})
         return result

@@ -1,0 +1,362 @@
+"""The ride study (scripts/ride_study.py, docs/ride.md): the half-car system files, two instances
+of the road tire in one process, the cluster against --serial, a worker killed mid-study, and
+plausibility (body modes from the car's parameters, a_w on a class C road).
+
+The studies here are short (30 m roads, 2 speeds, 2 classes, 2 tires and a file that is not a tire
+parameter file): about 5 s each on one core.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import half_car_system as hs
+import ride_study as rs
+from conftest import ROOT
+from reftire import ride
+from reftire.fmu import half_car_description, road_tire_description
+
+# REF_TIRE_FMU_DIR: the directory with half_car.fmu and ref_tire_road.fmu (default target/fmu).
+FMU_DIR = Path(os.environ.get("REF_TIRE_FMU_DIR", ROOT / "target" / "fmu"))
+CLI = Path(os.environ.get("REF_TIRE_CLI", rs.CLI))
+PARAMS = ROOT / "params"
+STUDY = ["--speeds", "20,30", "--classes", "B,C", "--length", "30", "--quiet",
+         "--variants", str(PARAMS / "195-70R14-published.json"), str(PARAMS / "195-70R14-identified.json"),
+         str(PARAMS / "table2-measured.json")]
+
+
+@pytest.fixture(scope="module")
+def fmus() -> tuple[Path, Path]:
+    for model, name in (("half-car", hs.CAR_FMU), ("ref-tire-road", hs.TIRE_FMU)):
+        if not (FMU_DIR / name).exists():
+            proc = subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--model", model],
+                                  cwd=ROOT, capture_output=True, text=True)
+            assert proc.returncode == 0, f"fmu-build --model {model} failed:\n{proc.stdout}\n{proc.stderr}"
+    return FMU_DIR / hs.CAR_FMU, FMU_DIR / hs.TIRE_FMU
+
+
+@pytest.fixture(scope="module")
+def cli() -> Path:
+    return rs.cli_binary(CLI)
+
+
+def study_args(out: Path, *extra: str) -> list[str]:
+    return [*STUDY, "--fmu-dir", str(FMU_DIR), "--cli", str(CLI), "--out", str(out), *extra]
+
+
+@pytest.fixture(scope="module")
+def serial(fmus, cli, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("serial")
+    rs.main(study_args(out, "--serial", "--no-plots"))
+    return out
+
+
+def rows(path: Path) -> list[dict]:
+    import csv
+
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+# --------------------------------------------------------------------------------------------
+# The system files
+
+
+def test_system_files_are_current():
+    assert hs.SYSTEM.stale() == [], "systems/half-car is stale: run scripts/half_car_system.py"
+
+
+def test_every_input_is_connected_and_both_tires_are_one_fmu():
+    comps = hs.SYSTEM.components
+    assert comps["front"][0] == comps["rear"][0] == hs.TIRE_FMU
+    inputs = {name: {cb for _, (b, cb) in hs.CONNECTIONS if b == name} for name in comps}
+    tire_inputs = {n for n, v in road_tire_description().variables.items() if v.causality == "input"}
+    car_inputs = {n for n, v in half_car_description().variables.items() if v.causality == "input"}
+    assert inputs["front"] == inputs["rear"] == tire_inputs
+    assert inputs["car"] == car_inputs
+    for axle in hs.AXLES:  # each tire on its own axle
+        assert {ca for (a, ca), (b, _) in hs.CONNECTIONS if a == "car" and b == axle} == {
+            f"{axle}.{s}" for s in (*hs.HUB_SIGNALS, "wheel.omega")}
+        assert ((axle, "axle.Fz"), ("car", f"{axle}.axle.Fz")) in hs.CONNECTIONS
+
+
+def test_the_ssp_holds_the_tire_fmu_once(fmus, tmp_path):
+    ssp, osp_dir = hs.SYSTEM.pack(FMU_DIR, ssp=tmp_path / "half_car.ssp", osp_dir=tmp_path / "osp")
+    with zipfile.ZipFile(ssp) as z:
+        assert sorted(z.namelist()) == ["SystemStructure.ssd", "resources/half_car.fmu", "resources/ref_tire_road.fmu"]
+    assert sorted(p.name for p in osp_dir.iterdir()) == ["OspSystemStructure.xml", "half_car.fmu", "ref_tire_road.fmu"]
+
+
+LIBCOSIM_REST = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+log_output_level(CosimLogLevel.WARNING)
+ex = CosimExecution.from_osp_config_file(sys.argv[1])
+car = ex.slave_index_from_instance_name("car")
+ref = {v.name.decode(): v.reference for v in ex.slave_variables(car)}
+obs = CosimObserver.create_last_value()
+ex.add_observer(obs)
+worst = [0.0, 0.0]
+for k in range(400):
+    assert ex.step()
+    seat, fz = obs.last_real_values(car, [ref["seat.az"], ref["front.axle.Fz"]])
+    worst = [max(worst[0], abs(seat)), max(worst[1], abs(fz - 3598.3161543973474))]
+print(*worst)
+"""
+
+
+def test_libcosim_runs_the_committed_system_at_rest(fmus, tmp_path):
+    """The OSP file as committed (flat road, 20 m/s) in libcosim for 0.1 s: the two tire instances
+    start on the static equilibrium and the car stays at rest. The seat moves by the rolling tire's
+    start transient only, 1.3e-3 m/s^2 at 20 m/s in the fmpy master (test_a_run_starts_at_rest); the
+    front axle force stays within 2 N of the static 3598.3 N (the rolling tire's start offset is
+    1.2 N). libcosim aborts its process on an initialization error: a subprocess."""
+    _, osp_dir = hs.SYSTEM.pack(FMU_DIR, ssp=tmp_path / "half_car.ssp", osp_dir=tmp_path / "osp")
+    proc = subprocess.run([sys.executable, "-c", LIBCOSIM_REST, str(osp_dir)], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    seat, fz = (float(x) for x in proc.stdout.split()[-2:])
+    print("libcosim at rest", seat, fz)
+    assert seat < 5e-3 and fz < 2.0, (seat, fz)
+
+
+# --------------------------------------------------------------------------------------------
+# The start
+
+
+def test_static_deflections_are_the_tires(fmus):
+    """The committed deflections give the car's static axle forces through the tire FMU: they are
+    the secant solution to 1e-8 N, and 1e-6 N is 4e-12 m at the tire's 274 kN/m."""
+    car, tire = fmus
+    fz0 = ride.static_axle_forces(car)
+    for axle in hs.AXLES:
+        assert abs(ride.settled_axle_force(tire, hs.STATIC_DEFLECTION[axle]) - fz0[axle]) < 1e-6
+        assert abs(ride.static_deflection(tire, fz0[axle]) - hs.STATIC_DEFLECTION[axle]) < 1e-11
+
+
+def test_a_run_starts_at_rest(fmus):
+    """1 s on the flat road at 30 m/s, the fastest of the default grid. The rolling tire settles
+    from its standing equilibrium (its axle force is 2.7 N off at 30 m/s): measured a_w 4.8e-4
+    m/s^2. Allowed 1e-3 m/s^2, under 1 % of the smallest a_w of the default grid (class A at 10
+    m/s, 0.2 m/s^2), so the start does not show in the metrics."""
+    car, tire = fmus
+    r = ride.run(ride.RideSetup(car, tire, 30.0, "", hs.STEP, 1.0), hs.components(speed=30.0))
+    from reftire import comfort
+
+    assert comfort.rms(r["time"], comfort.weight(r["seat_az"], 1.0 / hs.STEP)) < 1e-3
+
+
+# --------------------------------------------------------------------------------------------
+# 1. Two instances of the tire in one process are independent
+
+
+def test_two_tire_instances_are_independent(fmus, cli, tmp_path):
+    """The coupled run (car + front + rear in this process, class C road, 0.4 s: the front wheel on
+    the road from 0.25 s) against each tire alone, a fresh single instance driven by the inputs the
+    coupled run gave it: every output at every communication point equal, bit for bit (the same
+    inputs through the same code must give the same doubles; any shared state would show)."""
+    car, tire = fmus
+    text, _ = rs.make_road(cli, "C", 30.0, 0.05, 1, rs.LEAD_IN, tmp_path)
+    road = tmp_path / "road.csv"
+    road.write_text(text)
+    comps = hs.components(speed=20.0, road_file=str(road))
+    coupled = ride.run(ride.RideSetup(car, tire, 20.0, str(road), hs.STEP, 0.4), comps, record_inputs=True)
+    n = len(coupled["time"]) - 1
+    assert np.max(np.abs(coupled["front.axle.Fz"] - coupled["rear.axle.Fz"])) > 100.0  # different loads and roads
+    for axle in hs.AXLES:
+        alone = ride.Instance(tire, f"{axle}-alone")
+        try:
+            s = alone.slave
+            alone.set({k: v for k, v in comps[axle][1].items() if k not in ride.TIRE_INPUTS})
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+            s.setReal(alone.refs(ride.TIRE_INPUTS), list(coupled[f"{axle}.init_inputs"]))
+            s.exitInitializationMode()
+            ins = np.column_stack([coupled[f"{axle}.{name}"] for name in ride.TIRE_INPUTS])
+            outs = alone.refs(ride.TIRE_OUTPUTS)
+            got = np.empty((n + 1, len(outs)))
+            got[0] = s.getReal(outs)
+            for k in range(n):
+                s.setReal(alone.refs(ride.TIRE_INPUTS), list(ins[k]))
+                s.doStep(k * hs.STEP, hs.STEP)
+                got[k + 1] = s.getReal(outs)
+        finally:
+            alone.free()
+        for j, name in enumerate(ride.TIRE_OUTPUTS):
+            np.testing.assert_array_equal(got[:, j], coupled[f"{axle}.{name}"], err_msg=f"{axle}.{name}")
+
+
+# --------------------------------------------------------------------------------------------
+# 2. The cluster gives the table of --serial; failures are rows
+
+
+def test_serial_table_is_complete_and_names_failures(serial):
+    table = rows(serial / "ride.csv")
+    assert len(table) == 2 * 2 * 3
+    assert [(r["speed"], r["road_class"], r["variant"]) for r in table] == [
+        (v, c, t) for v in ("20.0", "30.0") for c in "BC"
+        for t in ("195-70R14-published", "195-70R14-identified", "table2-measured")]
+    for r in table:
+        if r["variant"] == "table2-measured":  # a measured-frequency file, not a tire parameter file
+            assert "table2-measured.json" in r["error"] and "ring: missing" in r["error"], r
+            assert r["wk_rms"] == ""
+        else:
+            assert r["error"] == "", r
+            assert float(r["wk_rms"]) > 0 and float(r["peak_axle_Fz_front"]) > 3598.3
+    names = sorted(p.name for p in (serial / "runs").iterdir())
+    assert len(names) == 8 and names[0] == "v20_B_195-70R14-identified_s1.csv"
+    series = rs_read(serial / "runs" / names[0])
+    assert list(series) == ["time", *ride.SERIES]
+
+
+def rs_read(path: Path) -> dict[str, np.ndarray]:
+    from reftire.fmu import read_csv
+
+    return read_csv(path)
+
+
+def test_a_two_worker_cluster_gives_the_serial_table_bit_for_bit(serial, tmp_path):
+    """The script as a user runs it: its own LocalCluster of two worker processes."""
+    out = tmp_path / "cluster"
+    cmd = [sys.executable, str(ROOT / "scripts" / "ride_study.py"), *study_args(out, "--workers", "2")]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (out / "ride.csv").read_bytes() == (serial / "ride.csv").read_bytes()
+    for name in ("ride_wk_rms.png", "ride_psd.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for p in (serial / "runs").iterdir():
+        assert (out / "runs" / p.name).read_bytes() == p.read_bytes(), p.name
+
+
+# --------------------------------------------------------------------------------------------
+# 3. A worker killed mid-study
+
+
+def test_a_killed_worker_leaves_the_table_complete(serial, tmp_path):
+    """A LocalCluster of two workers; as soon as a worker is running a task, its process is killed
+    (SIGKILL). The scheduler gives that task to another worker (its nanny restarts the dead one),
+    and the table comes out complete and equal to --serial's, bit for bit."""
+    cluster, client = rs.local_cluster(2)
+    killed: dict[str, object] = {}
+    try:
+        pids = client.run(os.getpid)
+
+        def running(dask_scheduler=None):
+            return {w: [ts.key for ts in ws.processing] for w, ws in dask_scheduler.workers.items()}
+
+        def killer():
+            deadline = time.time() + 120
+            while time.time() < deadline:
+                for worker, keys in client.run_on_scheduler(running).items():
+                    if keys and worker in pids:
+                        time.sleep(0.2)  # into the run (a run here takes about 0.5 s)
+                        os.kill(pids[worker], signal.SIGKILL)
+                        killed.update(worker=worker, keys=keys, pid=pids[worker])
+                        return
+                time.sleep(0.02)
+
+        thread = threading.Thread(target=killer)
+        thread.start()
+        args = rs.parser().parse_args(study_args(tmp_path / "killed", "--no-plots"))
+        rs.study(args, client=client)
+        thread.join()
+        assert killed, "no worker was killed"
+        print("killed", killed)
+        assert killed["pid"] not in client.run(os.getpid).values()
+    finally:
+        client.close()
+        cluster.close()
+    assert (tmp_path / "killed" / "ride.csv").read_bytes() == (serial / "ride.csv").read_bytes()
+
+
+# --------------------------------------------------------------------------------------------
+# 4. Plausibility
+
+
+def four_dof_frequencies(kt: dict[str, float]) -> np.ndarray:
+    """Undamped frequencies [Hz] of the half car's 4-DOF model (docs/half-car.md, "Natural
+    frequencies") from the FMU's parameters, on tires of vertical stiffness kt [N/m] per axle;
+    the hubs carry the tire's ring (it moves with the hub below its own 80 Hz modes)."""
+    p = {n: half_car_description().start(n) for n in (
+        "body.m", "body.Iy", "body.a", "body.b", "front.suspension.k", "rear.suspension.k", "front.hub.m",
+        "rear.hub.m", "ring.m")}
+    a, b, kf, kr = p["body.a"], p["body.b"], p["front.suspension.k"], p["rear.suspension.k"]
+    k = np.array([
+        [kf + kr, -a * kf + b * kr, -kf, -kr],
+        [-a * kf + b * kr, a * a * kf + b * b * kr, a * kf, -b * kr],
+        [-kf, a * kf, kf + kt["front"], 0.0],
+        [-kr, -b * kr, 0.0, kr + kt["rear"]],
+    ])
+    m = np.diag([p["body.m"], p["body.Iy"], p["front.hub.m"] + p["ring.m"], p["rear.hub.m"] + p["ring.m"]])
+    return np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(m, k)).real)) / (2 * np.pi)
+
+
+def spectral_peaks(t: np.ndarray, y: np.ndarray, lo: float, hi: float, count: int) -> list[float]:
+    """The `count` highest local maxima [Hz] in [lo, hi] of the Hann-windowed spectrum of y,
+    zero-padded 16 times (bins of 1/(16 T))."""
+    y = y - y.mean()
+    n = 16 * len(y)
+    spec = np.abs(np.fft.rfft(y * np.hanning(len(y)), n))
+    f = np.fft.rfftfreq(n, t[1] - t[0])
+    idx = [i for i in range(1, len(f) - 1) if lo <= f[i] <= hi and spec[i] > spec[i - 1] and spec[i] > spec[i + 1]]
+    return sorted(f[i] for i in sorted(idx, key=lambda i: -spec[i])[:count])
+
+
+def test_body_modes_come_out_of_the_car_parameters(fmus, tmp_path):
+    """The coupled FMUs with the suspension dampers off ring freely after a 10 mm (1 - cos) bump
+    1 m long (10 m/s). The two spectral peaks of body.z and body.pitch below 2 Hz are bounce and
+    pitch; they are the 4-DOF model's from the car's parameters, with the road tire's tangent
+    stiffness at its static deflection measured through the FMU (274 kN/m: at both loads the same
+    17 tread points are in contact, so the force is linear there). Measured 1.2072 / 1.4243 Hz
+    against 1.2076 / 1.4236 Hz. Allowed 0.5 %: 10 times the measured difference, and far below
+    what a wrong mass, spring or stiffness moves them (a 5 % spring is 2.5 %); the peaks' bins are
+    0.003 Hz. The bounce lies in the 1-1.5 Hz comfort band and the pitch/bounce ratio within
+    Olley's 1.2 (docs/half-car.md, "Targets")."""
+    car, tire = fmus
+    kt = {}
+    for axle, d in hs.STATIC_DEFLECTION.items():
+        kt[axle] = (ride.settled_axle_force(tire, d + 1e-4) - ride.settled_axle_force(tire, d - 1e-4)) / 2e-4
+    bounce, pitch, *_ = four_dof_frequencies(kt)
+    x = np.arange(0.0, 60.0, 0.02)
+    z = np.where((x > 4.0) & (x < 5.0), 0.005 * (1.0 - np.cos(2.0 * np.pi * (x - 4.0))), 0.0)
+    road = tmp_path / "bump.csv"
+    road.write_text("x,z\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(x, z)))
+    comps = hs.components(speed=10.0, road_file=str(road))
+    for axle in hs.AXLES:
+        comps["car"][1][f"{axle}.suspension.c"] = ("Real", 0.0)
+    r = ride.run(ride.RideSetup(car, tire, 10.0, str(road), hs.STEP, 20.0), comps,
+                 car_outputs=["body.z", "body.pitch"])
+    keep = r["time"] > 1.0  # both wheels past the bump (the rear at 0.65 s)
+    for name in ("car.body.z", "car.body.pitch"):
+        found = spectral_peaks(r["time"][keep], r[name][keep], 0.8, 2.0, 2)
+        assert abs(found[0] / bounce - 1) < 5e-3 and abs(found[1] / pitch - 1) < 5e-3, (name, found, bounce, pitch)
+    assert 1.0 < bounce < 1.5 and 1.0 < pitch / bounce < 1.2
+
+
+def test_weighted_rms_on_a_class_c_road_is_a_passenger_cars(serial):
+    """a_w (Wk, seat vertical) at 20 m/s on class C. ISO 2631-1:1997 Annex C.2.3 (public
+    transport): 0.5-1 m/s^2 'fairly uncomfortable', 0.8-1.6 'uncomfortable'. The seat here is a
+    point of the body, without the seat's cushion, which would take off some of the 10-20 Hz wheel
+    hop that carries half of a_w; so the band is 0.5-1.6 m/s^2 (measured 0.93 on 40 m, 0.98 on
+    100 m). And a class C road is a class B road of the same seed twice as high (ISO 8608: G_d
+    four times): the car and tire are linear but for the tread's contact set, so a_w doubles;
+    measured 1.996 and 1.986, allowed 2 %."""
+    table = {(r["speed"], r["road_class"], r["variant"]): r for r in rows(serial / "ride.csv")}
+    for variant in ("195-70R14-published", "195-70R14-identified"):
+        c = float(table[("20.0", "C", variant)]["wk_rms"])
+        assert 0.5 < c < 1.6, c
+        for v in ("20.0", "30.0"):
+            ratio = float(table[(v, "C", variant)]["wk_rms"]) / float(table[(v, "B", variant)]["wk_rms"])
+            assert abs(ratio - 2.0) < 0.04, (v, variant, ratio)
