@@ -4,6 +4,8 @@
 # Writes results/ (one CSV and one PNG per figure, table2.csv, mode_convergence.*, summary.json).
 # Then the cleat run: the tire FMU on the quarter-car FMU in libcosim (systems/quarter-car), into
 # results/cosim/ (cleat.csv, cleat_forces.png, cleat_deflection.png, cleat_summary.json).
+# Then a small ride study: the half car on two road-mode tires over ISO 8608 roads, on a local
+# dask cluster of two workers, into results/ride/ (ride.csv, runs/, ride_wk_rms.png, ride_psd.png).
 # Extra arguments go to scripts/paper_cases.py, e.g. `--docs docs/figures` (the figures of
 # docs/validation.md) or `--smoke` (0.02 s instead of 0.2 s).
 set -euo pipefail
@@ -34,5 +36,13 @@ cargo build --release -q --example cosim_reference
 
 echo "== main job: the cleat run through libcosim"
 .venv/bin/python scripts/cleat_run.py --out results/cosim --reference target/release/examples/cosim_reference
+
+echo "== main job: the ride study (half car, two road-mode tires; results/ride/)"
+cargo run --release -q -p fmu-build -- --model ref-tire-road >/dev/null
+cargo run --release -q -p fmu-build -- --model half-car >/dev/null
+cargo build --release -q -p ref-tire-cli
+.venv/bin/python scripts/half_car_system.py --pack
+.venv/bin/python scripts/ride_study.py --speeds 15,25 --classes B,C --length 60 --out results/ride \
+  --variants params/195-70R14-published.json params/195-70R14-identified.json
 
 echo "== main job: done in ${SECONDS} s; results in results/"

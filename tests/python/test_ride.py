@@ -150,7 +150,7 @@ def test_a_run_starts_at_rest(fmus):
     """1 s on the flat road at 30 m/s, the fastest of the default grid. The rolling tire settles
     from its standing equilibrium (its axle force is 2.7 N off at 30 m/s): measured a_w 4.8e-4
     m/s^2. Allowed 1e-3 m/s^2, under 1 % of the smallest a_w of the default grid (class A at 10
-    m/s, 0.2 m/s^2), so the start does not show in the metrics."""
+    m/s, 0.16 m/s^2), so the start does not show in the metrics."""
     car, tire = fmus
     r = ride.run(ride.RideSetup(car, tire, 30.0, "", hs.STEP, 1.0), hs.components(speed=30.0))
     from reftire import comfort
@@ -349,8 +349,8 @@ def test_weighted_rms_on_a_class_c_road_is_a_passenger_cars(serial):
     """a_w (Wk, seat vertical) at 20 m/s on class C. ISO 2631-1:1997 Annex C.2.3 (public
     transport): 0.5-1 m/s^2 'fairly uncomfortable', 0.8-1.6 'uncomfortable'. The seat here is a
     point of the body, without the seat's cushion, which would take off some of the 10-20 Hz wheel
-    hop that carries half of a_w; so the band is 0.5-1.6 m/s^2 (measured 0.93 on 40 m, 0.98 on
-    100 m). And a class C road is a class B road of the same seed twice as high (ISO 8608: G_d
+    hop that carries half of a_w; so the band is 0.5-1.6 m/s^2 (measured 0.81 on the 30 m road
+    here, 0.98 on 200 m). And a class C road is a class B road of the same seed twice as high (ISO 8608: G_d
     four times): the car and tire are linear but for the tread's contact set, so a_w doubles;
     measured 1.996 and 1.986, allowed 2 %."""
     table = {(r["speed"], r["road_class"], r["variant"]): r for r in rows(serial / "ride.csv")}
