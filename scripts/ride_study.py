@@ -434,6 +434,11 @@ def study(args, client=None) -> list[dict]:
     for p in (args.car_fmu, args.tire_fmu):
         if not p.exists():
             raise SystemExit(f"ride_study: {p} is missing: build it with {hs.SYSTEM.build_hint}")
+    stems = [Path(p).stem for p in args.variants]
+    if len(set(stems)) != len(stems):
+        raise SystemExit(f"ride_study: --variants: two files have the same name (stem), which names the variant: {stems}")
+    if args.workers < 1 or args.retries < 0:
+        raise SystemExit(f"ride_study: --workers {args.workers} must be >= 1 and --retries {args.retries} >= 0")
     if not (args.length > 0 and args.lead_in >= 0 and args.step > 0):
         raise SystemExit(f"ride_study: --length {args.length}, --lead-in {args.lead_in} and --step {args.step} must be > 0")
     cli = cli_binary(args.cli)
