@@ -261,7 +261,7 @@ def test_a_killed_worker_leaves_the_table_complete(serial, tmp_path):
             while time.time() < deadline:
                 for worker, keys in client.run_on_scheduler(running).items():
                     if keys and worker in pids:
-                        time.sleep(0.2)  # into the run (a run here takes about 0.5 s)
+                        time.sleep(0.1)  # into the run (a run here takes 0.4-2 s)
                         os.kill(pids[worker], signal.SIGKILL)
                         killed.update(worker=worker, keys=keys, pid=pids[worker])
                         return
