@@ -248,6 +248,13 @@ impl<C: Conformance> Fmu<C> {
         unsafe { fmi2SetInteger::<Model<C>>(self.c, &r, 1, &value) }
     }
 
+    pub fn set_string(&self, name: &str, value: &str) -> fmi2Status {
+        let (r, text) = (Self::vr(name), CString::new(value).expect("no NUL in the value"));
+        let p = text.as_ptr();
+        // SAFETY: live component, one element each; `text` outlives the call.
+        unsafe { fmi2SetString::<Model<C>>(self.c, &r, 1, &p) }
+    }
+
     pub fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
         let (r, v) = (Self::vr(name), value as fmi2Boolean);
         // SAFETY: live component, one element each.
