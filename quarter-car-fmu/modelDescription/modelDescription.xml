@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from quarter-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{2347a12e-fa13-540b-b047-56374d4b0a62}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{360a8514-a96f-5f9e-a52f-b2f771558c79}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quarter_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -68,13 +68,13 @@
     <ScalarVariable name="contact.c" valueReference="10" description="Contact penalty damping c_c" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="200"/>
     </ScalarVariable>
-    <ScalarVariable name="road.profile" valueReference="11" description="0 flat, 1 step (half-cosine ramp), 2 cleat ((1 - cos) bump), 3 sine" causality="parameter" variability="fixed">
-      <Integer min="0" max="3" start="0"/>
+    <ScalarVariable name="road.profile" valueReference="11" description="0 flat, 1 step (half-cosine ramp), 2 cleat ((1 - cos) bump), 3 sine, 4 plank (sharp edges)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.height" valueReference="12" description="Step height, cleat height or sine amplitude" causality="parameter" variability="fixed">
+    <ScalarVariable name="road.height" valueReference="12" description="Step height, cleat height, sine amplitude or plank height" causality="parameter" variability="fixed">
       <Real unit="m" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="road.length" valueReference="13" description="Ramp length, cleat length or wavelength (&gt; 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="road.length" valueReference="13" description="Ramp length, cleat length, wavelength or plank length (&gt; 0)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="road.start" valueReference="14" description="Road coordinate where the feature begins" causality="parameter" variability="fixed">

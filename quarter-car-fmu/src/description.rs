@@ -131,12 +131,12 @@ pub fn variables() -> Vec<Variable<Binding>> {
     t.push("omega", Parameter, real("rad/s", 60.0), B::Omega, omega);
     t.push("contact.k", Parameter, real("N/m", 3.5e6), B::ContactStiffness, "Contact penalty stiffness k_c");
     t.push("contact.c", Parameter, real("N.s/m", 200.0), B::ContactDamping, "Contact penalty damping c_c");
-    let profile = Kind::Integer { start: 0, min: 0, max: 3 };
-    let profile_text = "0 flat, 1 step (half-cosine ramp), 2 cleat ((1 - cos) bump), 3 sine";
+    let profile = Kind::Integer { start: 0, min: 0, max: 4 };
+    let profile_text = "0 flat, 1 step (half-cosine ramp), 2 cleat ((1 - cos) bump), 3 sine, 4 plank (sharp edges)";
     t.push("road.profile", Parameter, profile, B::RoadProfile, profile_text);
-    let height = "Step height, cleat height or sine amplitude";
+    let height = "Step height, cleat height, sine amplitude or plank height";
     t.push("road.height", Parameter, real("m", 0.01), B::RoadHeight, height);
-    let length = "Ramp length, cleat length or wavelength (> 0)";
+    let length = "Ramp length, cleat length, wavelength or plank length (> 0)";
     t.push("road.length", Parameter, real("m", 0.3), B::RoadLength, length);
     t.push("road.start", Parameter, real("m", 1.0), B::RoadStart, "Road coordinate where the feature begins");
     let equilibrium = "Start at rest in the static equilibrium for the input contact.w (else: unloaded)";

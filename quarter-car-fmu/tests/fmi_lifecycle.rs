@@ -142,8 +142,8 @@ fn bad_parameters_are_refused_with_the_physics_message() {
     assert!(messages().contains("road.length = -0.1"));
     assert_eq!(fmu.set_real("gravity", -9.81), ERROR);
     assert!(messages().contains("gravity = -9.81"));
-    assert_eq!(fmu.set_integer("road.profile", 4), ERROR);
-    assert!(messages().contains("road.profile = 4 is out of range"));
+    assert_eq!(fmu.set_integer("road.profile", 5), ERROR);
+    assert!(messages().contains("road.profile = 5 is out of range"));
     assert_eq!(fmu.set_real("contact.Fz0", 1.0), ERROR);
     assert!(messages().contains("contact.Fz0 is an calculatedParameter and cannot be set"));
     assert_eq!(fmu.set_real("hub.z", 1.0), ERROR);

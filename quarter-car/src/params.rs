@@ -215,7 +215,7 @@ impl QuarterCarParameters {
         check(Parameter::RoadStart, self.road.start, true, FINITE)
     }
 
-    /// Sets the road profile from its integer code (0 flat, 1 step, 2 cleat, 3 sine).
+    /// Sets the road profile from its integer code (0 flat, 1 step, 2 cleat, 3 sine, 4 plank).
     pub fn set_road_profile_code(&mut self, code: i32) -> Result<(), ParameterError> {
         match ProfileKind::from_code(code) {
             Some(kind) => {

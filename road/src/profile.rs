@@ -18,7 +18,7 @@
 //! ends of the ramp or bump. That is smooth enough for a convergence study with zero-order-hold
 //! coupling (first order). The sine starts with a slope jump from 0 to 2 pi h / L at x = start.
 
-use crate::shape::{Cleat, Sine, Step};
+use crate::shape::{Cleat, Plank, Sine, Step};
 use crate::{Road, Shape};
 
 /// Which profile, with its integer code (the FMU's `road.profile`).
@@ -32,18 +32,22 @@ pub enum ProfileKind {
     Cleat,
     /// A sine of amplitude `height` and wavelength `length`.
     Sine,
+    /// A plank of `height` and `length` with sharp edges (the TeimOrbit `plank`, no bevel).
+    Plank,
 }
 
 impl ProfileKind {
-    pub const ALL: [ProfileKind; 4] = [ProfileKind::Flat, ProfileKind::Step, ProfileKind::Cleat, ProfileKind::Sine];
+    pub const ALL: [ProfileKind; 5] =
+        [ProfileKind::Flat, ProfileKind::Step, ProfileKind::Cleat, ProfileKind::Sine, ProfileKind::Plank];
 
-    /// 0 flat, 1 step, 2 cleat, 3 sine.
+    /// 0 flat, 1 step, 2 cleat, 3 sine, 4 plank.
     pub fn code(self) -> i32 {
         match self {
             ProfileKind::Flat => 0,
             ProfileKind::Step => 1,
             ProfileKind::Cleat => 2,
             ProfileKind::Sine => 3,
+            ProfileKind::Plank => 4,
         }
     }
 
@@ -57,6 +61,7 @@ impl ProfileKind {
             ProfileKind::Step => "step",
             ProfileKind::Cleat => "cleat",
             ProfileKind::Sine => "sine",
+            ProfileKind::Plank => "plank",
         }
     }
 }
@@ -109,6 +114,16 @@ impl RoadProfile {
         Cleat { height: self.height, length: self.length, start: self.start }
     }
 
+    fn plank(&self) -> Plank {
+        Plank {
+            height: self.height,
+            start: self.start,
+            length: self.length,
+            bevel_edge_length: 0.0,
+            edge_rounded: false,
+        }
+    }
+
     fn sine(&self) -> Sine {
         Sine { amplitude: self.height, wave_length: self.length, start: self.start, length: None }
     }
@@ -120,6 +135,7 @@ impl RoadProfile {
             ProfileKind::Step => Shape::Step(self.step()),
             ProfileKind::Cleat => Shape::Cleat(self.cleat()),
             ProfileKind::Sine => Shape::Sine(self.sine()),
+            ProfileKind::Plank => Shape::Plank(self.plank()),
         }
     }
 
@@ -130,6 +146,7 @@ impl RoadProfile {
             ProfileKind::Step => self.step().height(x),
             ProfileKind::Cleat => self.cleat().height(x),
             ProfileKind::Sine => self.sine().height(x),
+            ProfileKind::Plank => self.plank().height(x),
         }
     }
 
@@ -141,6 +158,7 @@ impl RoadProfile {
             ProfileKind::Step => self.step().slope(x),
             ProfileKind::Cleat => self.cleat().slope(x),
             ProfileKind::Sine => self.sine().slope(x),
+            ProfileKind::Plank => self.plank().slope(x),
         }
     }
 
@@ -164,7 +182,7 @@ mod tests {
         for k in ProfileKind::ALL {
             assert_eq!(ProfileKind::from_code(k.code()), Some(k));
         }
-        assert_eq!(ProfileKind::from_code(4), None);
+        assert_eq!(ProfileKind::from_code(5), None);
         assert_eq!(ProfileKind::from_code(-1), None);
     }
 
