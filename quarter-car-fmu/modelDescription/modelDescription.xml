@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from quarter-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{2347a12e-fa13-540b-b047-56374d4b0a62}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{d6b22f22-5870-5576-85b1-1d66d03d47a0}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quarter_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -138,13 +138,19 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="tire.static_deflection" valueReference="34" description="Road mode with init.equilibrium: the road-mode tire&apos;s static deflection under contact.Fz0 (road.z + ring.r - hub.z at rest, &gt; 0 compressed)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.009523038"/>
+      <Real unit="m" start="0.016573137223"/>
     </ScalarVariable>
     <ScalarVariable name="hub.x" valueReference="35" description="Road coordinate of the hub (= road.x; to a road-mode tire&apos;s hub.x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="hub.vx" valueReference="36" description="Forward hub velocity omega r (to a road-mode tire&apos;s hub.vx)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.extrapolation" valueReference="37" description="0 axle.Fz held over each step, 1 extrapolated linearly from its last two values (second order with a road-mode tire; docs/road.md, Co-simulation)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.az_mid" valueReference="38" description="Hub acceleration predicted for the middle of the next step (hub.az + H/2 its rate, H the last step): to a road-mode tire&apos;s hub.az, which holds it over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -163,6 +169,7 @@
       <Unknown index="33" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
+      <Unknown index="39" dependencies="19"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -181,6 +188,7 @@
       <Unknown index="33"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

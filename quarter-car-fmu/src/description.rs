@@ -47,6 +47,8 @@ pub enum Binding {
     TireStaticDeflection,
     HubX,
     HubVx,
+    AxleExtrapolation,
+    HubAzMid,
 }
 
 /// The units of the table.
@@ -100,10 +102,15 @@ pub const AXLE_FZ_START: f64 = 3237.3;
 /// tire's contact.w during initialization overrides it.
 pub const CONTACT_W_START: f64 = -0.009523038;
 
-/// Start value of `tire.static_deflection` (road mode only): minus [`CONTACT_W_START`], the REF
-/// ring's static deflection under the default wheel load taken as a point load. A road-mode
-/// tire's patch and tread change it: set it to that tire's static deflection under `contact.Fz0`.
-pub const TIRE_STATIC_DEFLECTION_START: f64 = 0.009523038;
+/// Start value of `tire.static_deflection` (road mode only): the default road-mode tire's
+/// (`ref_tire_road`: the REF ring with its tread patch, `propagator` = 2, `gravity` = 9.81) static
+/// deflection on a flat road under the default wheel load `contact.Fz0` = 3301.38 N, rolling at
+/// the default `omega` = 60 rad/s: 16.573 mm (standing: 16.576 mm). Its settled axle force is
+/// then `axle.Fz0`; tests/road_tire_statics.rs checks it. Another tire or load needs its own.
+pub const TIRE_STATIC_DEFLECTION_START: f64 = 0.016573137223;
+
+/// Start value of `axle.extrapolation`: 0, the axle force held over each step.
+pub const AXLE_EXTRAPOLATION_START: i32 = 0;
 
 /// The variable table, in value-reference order.
 pub fn variables() -> Vec<Variable<Binding>> {
@@ -182,5 +189,12 @@ pub fn variables() -> Vec<Variable<Binding>> {
     t.push("hub.x", Output, calculated("m"), B::HubX, hub_x);
     let hub_vx = "Forward hub velocity omega r (to a road-mode tire's hub.vx)";
     t.push("hub.vx", Output, calculated("m/s"), B::HubVx, hub_vx);
+    let extrapolation = Kind::Integer { start: AXLE_EXTRAPOLATION_START, min: 0, max: 1 };
+    let extrapolation_text = "0 axle.Fz held over each step, 1 extrapolated linearly from its last two values \
+                              (second order with a road-mode tire; docs/road.md, Co-simulation)";
+    t.push("axle.extrapolation", Parameter, extrapolation, B::AxleExtrapolation, extrapolation_text);
+    let hub_az_mid = "Hub acceleration predicted for the middle of the next step (hub.az + H/2 its rate, H the last \
+                      step): to a road-mode tire's hub.az, which holds it over the step";
+    t.push("hub.az_mid", Output, calculated("m/s2"), B::HubAzMid, hub_az_mid).dependencies = deps(&["axle.Fz"]);
     t.build()
 }

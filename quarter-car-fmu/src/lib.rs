@@ -27,7 +27,7 @@ pub mod description;
 
 use description::{Binding, INFO, variables};
 use fmu_kit::{CallResult, Causality, FmiState, FmuModel, Generated, Logger, ModelInfo, OK, Variable};
-use quarter_car::{ContactModel, Inputs, Outputs, ParameterError, QuarterCar, QuarterCarParameters, State};
+use quarter_car::{AxleForce, ContactModel, Inputs, Outputs, ParameterError, QuarterCar, QuarterCarParameters, State};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -67,15 +67,20 @@ pub struct QuarterCarModel {
     init_equilibrium: bool,
     /// `tire.static_deflection` [m]: the road-mode equilibrium's tire deflection.
     tire_static_deflection: f64,
-    /// The inputs as set; the car holds them over each step.
+    /// The inputs as set; the car holds them over each step (axle.Fz: as `axle.extrapolation` says).
     inputs: Inputs,
+    /// `axle.extrapolation`.
+    axle_force: AxleForce,
+    /// axle.Fz was set since the last step. If not, the car's own axle force acts (extrapolated
+    /// along its ramp with `axle.extrapolation` = 1, else the value held).
+    axle_fz_set: bool,
     start_time: f64,
     /// Built at fmi2ExitInitializationMode.
     car: Option<QuarterCar>,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
-pub type Settable = (QuarterCarParameters, bool, f64, Inputs);
+pub type Settable = (QuarterCarParameters, bool, f64, Inputs, AxleForce, bool);
 
 impl Default for QuarterCarModel {
     fn default() -> Self {
@@ -84,10 +89,27 @@ impl Default for QuarterCarModel {
             init_equilibrium: true,
             tire_static_deflection: description::TIRE_STATIC_DEFLECTION_START,
             inputs: default_inputs(),
+            axle_force: default_axle_force(),
+            axle_fz_set: false,
             start_time: 0.0,
             car: None,
         }
     }
+}
+
+/// `axle.extrapolation`'s start value.
+fn default_axle_force() -> AxleForce {
+    AxleForce::from_code(description::AXLE_EXTRAPOLATION_START).unwrap_or_default()
+}
+
+/// "parameter axle.extrapolation = 2 is not allowed: ...".
+fn axle_force_from_code(code: i32) -> Result<AxleForce, String> {
+    AxleForce::from_code(code).ok_or_else(|| {
+        format!(
+            "parameter axle.extrapolation = {code} is not allowed: it must be 0 (held) or 1 (extrapolated linearly from \
+             the last two values)"
+        )
+    })
 }
 
 /// "hub.m = 0 ...; the value was not set", with the quarter-car crate's message.
@@ -122,6 +144,7 @@ impl QuarterCarModel {
     fn placed_car(&self) -> Result<QuarterCar, String> {
         let mut car = QuarterCar::new(self.params).map_err(|e| e.to_string())?;
         car.set_time(self.start_time);
+        car.set_axle_force(self.axle_force);
         if self.init_equilibrium {
             // Legal but extreme masses or gravity: the static forces overflow (else the car's
             // check would blame the static axle.Fz it makes of them).
@@ -148,11 +171,17 @@ impl QuarterCarModel {
         match &self.car {
             Some(car) => {
                 let mut car = car.clone();
-                car.set_inputs(self.inputs).map_err(|e| e.to_string())?;
+                car.set_inputs(self.acting_inputs(&car)).map_err(|e| e.to_string())?;
                 Ok(car.outputs())
             }
             None => Ok(self.placed_car()?.outputs()),
         }
+    }
+
+    /// The inputs as set, but the car's own axle force if axle.Fz was not set since the last
+    /// step (the same value when held; the ramp's end when extrapolated).
+    fn acting_inputs(&self, car: &QuarterCar) -> Inputs {
+        if self.axle_fz_set { self.inputs } else { Inputs { axle_fz: car.inputs().axle_fz, ..self.inputs } }
     }
 
     fn input_field(&mut self, binding: Binding) -> Option<&mut f64> {
@@ -213,6 +242,7 @@ impl FmuModel for QuarterCarModel {
         let mut car = self.placed_car()?;
         car.set_inputs(self.inputs).map_err(|e| e.to_string())?;
         self.car = Some(car);
+        self.axle_fz_set = false;
         let how = match (self.init_equilibrium, self.params.contact) {
             (false, _) => "unloaded".to_string(),
             (true, ContactModel::Point) => "at equilibrium for the input contact.w".to_string(),
@@ -227,7 +257,8 @@ impl FmuModel for QuarterCarModel {
     fn do_step(&mut self, communication_point: f64, step: f64, _log: &Logger) -> CallResult {
         let Some(car) = self.car.as_mut() else { return Err("the model is not initialized".into()) };
         let before = (car.time(), *car.inputs());
-        car.set_inputs(self.inputs).map_err(|e| e.to_string())?;
+        let inputs = if self.axle_fz_set { self.inputs } else { Inputs { axle_fz: before.1.axle_fz, ..self.inputs } };
+        car.set_inputs(inputs).map_err(|e| e.to_string())?;
         car.set_time(communication_point);
         if let Err(e) = car.step(step) {
             // QuarterCar::step leaves the state unchanged on error.
@@ -235,6 +266,7 @@ impl FmuModel for QuarterCarModel {
             let _ = car.set_inputs(before.1);
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
+        self.axle_fz_set = false;
         Ok(OK)
     }
 
@@ -262,6 +294,7 @@ impl FmuModel for QuarterCarModel {
                 Binding::HubZ => o.hub_z,
                 Binding::HubVz => o.hub_vz,
                 Binding::HubAz => o.hub_az,
+                Binding::HubAzMid => o.hub_az_mid,
                 Binding::BodyZ => o.body_z,
                 Binding::BodyVz => o.body_vz,
                 Binding::BodyAz => o.body_az,
@@ -294,6 +327,7 @@ impl FmuModel for QuarterCarModel {
         match var.binding {
             Binding::RoadProfile => Some(self.params.road.kind.code()),
             Binding::ContactMode => Some(self.params.contact.code()),
+            Binding::AxleExtrapolation => Some(self.axle_force.code()),
             _ => None,
         }
     }
@@ -305,6 +339,7 @@ impl FmuModel for QuarterCarModel {
     fn set_real(&mut self, var: &Variable<Binding>, value: f64) -> Result<(), String> {
         if let Some(field) = self.input_field(var.binding) {
             *field = value;
+            self.axle_fz_set |= var.binding == Binding::AxleFz;
             return Ok(());
         }
         if var.binding == Binding::TireStaticDeflection {
@@ -326,6 +361,10 @@ impl FmuModel for QuarterCarModel {
         match var.binding {
             Binding::RoadProfile => self.params.set_road_profile_code(value).map_err(|e| parameter_message(&e)),
             Binding::ContactMode => self.params.set_contact_mode_code(value).map_err(|e| parameter_message(&e)),
+            Binding::AxleExtrapolation => {
+                self.axle_force = axle_force_from_code(value).map_err(|e| format!("{e}; the value was not set"))?;
+                Ok(())
+            }
             _ => Err(var.not_of_type("Integer")),
         }
     }
@@ -344,11 +383,25 @@ impl FmuModel for QuarterCarModel {
     }
 
     fn save_settable(&self) -> Settable {
-        (self.params, self.init_equilibrium, self.tire_static_deflection, self.inputs)
+        (
+            self.params,
+            self.init_equilibrium,
+            self.tire_static_deflection,
+            self.inputs,
+            self.axle_force,
+            self.axle_fz_set,
+        )
     }
 
     fn restore_settable(&mut self, saved: Settable) {
-        (self.params, self.init_equilibrium, self.tire_static_deflection, self.inputs) = saved;
+        (
+            self.params,
+            self.init_equilibrium,
+            self.tire_static_deflection,
+            self.inputs,
+            self.axle_force,
+            self.axle_fz_set,
+        ) = saved;
     }
 
     fn snapshot(&self) -> Payload {
@@ -440,6 +493,9 @@ struct SavedCar {
     axle_fz: f64,
     contact_w: f64,
     contact_dw: f64,
+    /// The axle force at the start of the last step and its length (axle.extrapolation = 1).
+    #[serde(default)]
+    last_axle_fz: Option<(f64, f64)>,
 }
 
 /// The quarter car inside a serialized FMU state: the JSON fields that fmu-kit's envelope (magic,
@@ -449,6 +505,10 @@ pub struct Payload {
     params: SavedParameters,
     init_equilibrium: bool,
     tire_static_deflection: f64,
+    #[serde(default)]
+    axle_extrapolation: i32,
+    #[serde(default)]
+    axle_fz_set: bool,
     axle_fz: f64,
     contact_w: f64,
     contact_dw: f64,
@@ -470,12 +530,15 @@ impl Payload {
                 axle_fz: i.axle_fz,
                 contact_w: i.contact_w,
                 contact_dw: i.contact_dw,
+                last_axle_fz: c.last_axle_force(),
             }
         });
         Self {
             params: SavedParameters::of(&m.params),
             init_equilibrium: m.init_equilibrium,
             tire_static_deflection: m.tire_static_deflection,
+            axle_extrapolation: m.axle_force.code(),
+            axle_fz_set: m.axle_fz_set,
             axle_fz: m.inputs.axle_fz,
             contact_w: m.inputs.contact_w,
             contact_dw: m.inputs.contact_dw,
@@ -492,6 +555,7 @@ impl Payload {
             return Err("serialized state holds a non-finite value".into());
         }
         check_static_deflection(self.tire_static_deflection).map_err(|e| format!("serialized state: {e}"))?;
+        let axle_force = axle_force_from_code(self.axle_extrapolation).map_err(|e| format!("serialized state: {e}"))?;
         let car = match self.car {
             None => None,
             Some(s) => {
@@ -500,6 +564,8 @@ impl Payload {
                 car.set_state(state, s.road_x).map_err(|e| format!("serialized state: {e}"))?;
                 let held = Inputs { axle_fz: s.axle_fz, contact_w: s.contact_w, contact_dw: s.contact_dw };
                 car.set_inputs(held).map_err(|e| format!("serialized state: {e}"))?;
+                car.set_axle_force(axle_force);
+                car.set_last_axle_force(s.last_axle_fz).map_err(|e| format!("serialized state: {e}"))?;
                 if !s.time.is_finite() {
                     return Err("serialized state holds a non-finite value".into());
                 }
@@ -521,6 +587,8 @@ impl Payload {
             init_equilibrium: self.init_equilibrium,
             tire_static_deflection: self.tire_static_deflection,
             inputs,
+            axle_force,
+            axle_fz_set: self.axle_fz_set,
             start_time: self.start_time,
             car,
         })

@@ -24,6 +24,7 @@ fn model_structure_declares_the_feedthrough() {
     };
     for (output, deps) in [
         ("hub.az", &["axle.Fz"][..]),
+        ("hub.az_mid", &["axle.Fz"]),
         ("contact.Fz", &["contact.w", "contact.dw"]),
         ("contact.penetration", &["contact.w"]),
         ("hub.z", &[]),

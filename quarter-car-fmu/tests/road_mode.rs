@@ -47,7 +47,6 @@ fn the_default_is_the_point_contact() {
     assert_eq!(m.get_integer(&var("contact.mode")), Some(1));
     assert_eq!(QuarterCarParameters::default().contact, ContactModel::Point);
     assert_eq!(get(&m, "tire.static_deflection"), TIRE_STATIC_DEFLECTION_START);
-    assert_eq!(TIRE_STATIC_DEFLECTION_START, -quarter_car_fmu::description::CONTACT_W_START);
     // The new outputs depend on no input; hub.x is road.x.
     for name in ["hub.x", "hub.vx"] {
         let v = var(name);

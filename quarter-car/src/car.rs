@@ -2,7 +2,7 @@
 //! tire's axle force; and the point contact that gives the tire its road force.
 
 use crate::params::{ContactModel, ParameterError, QuarterCarParameters};
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::{Matrix6, SMatrix, SVector, Vector6};
 use std::fmt;
 
 /// Positions [m] (z up, from the road datum) and velocities [m/s] of body and hub.
@@ -45,6 +45,11 @@ pub struct Outputs {
     pub hub_z: f64,
     pub hub_vz: f64,
     pub hub_az: f64,
+    /// The hub acceleration predicted for the middle of a next step as long as the last one, H:
+    /// hub_az + (H / 2) d(hub_az)/dt, with the axle force's rate of [`QuarterCar::axle_force_rate`]
+    /// (hub_az before the first step). What a road-mode tire, which holds hub.az over a step,
+    /// needs for a second-order coupling (docs/road.md, "Co-simulation").
+    pub hub_az_mid: f64,
     /// Body height, velocity, acceleration. `body_az` does not depend on any input.
     pub body_z: f64,
     pub body_vz: f64,
@@ -64,6 +69,36 @@ pub struct Outputs {
     /// Road height under the contact point [m] and the contact point's road coordinate [m].
     pub road_z: f64,
     pub road_x: f64,
+}
+
+/// How the axle force acts over a step (the FMU's `axle.extrapolation`, docs/road.md,
+/// "Co-simulation").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum AxleForce {
+    /// Held at the value set at the start of the step (zero-order hold).
+    #[default]
+    Held,
+    /// Extrapolated linearly from the values set at the start of this step and of the last
+    /// one: F(t_k + tau) = F_k + (F_k - F_{k-1}) tau / H_{k-1}. Held on the first step. After
+    /// the step the force acting (the input `axle_fz`) is the ramp's end value, until a new one
+    /// is set; a step without a new value goes on along the same ramp.
+    Extrapolated,
+}
+
+impl AxleForce {
+    pub const ALL: [AxleForce; 2] = [AxleForce::Held, AxleForce::Extrapolated];
+
+    /// 0 held, 1 extrapolated linearly.
+    pub fn code(self) -> i32 {
+        match self {
+            AxleForce::Held => 0,
+            AxleForce::Extrapolated => 1,
+        }
+    }
+
+    pub fn from_code(code: i32) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.code() == code)
+    }
 }
 
 /// The closed-form static equilibrium for a given tire deflection.
@@ -150,6 +185,12 @@ pub struct QuarterCar {
     time: f64,
     /// e^{A h} of the augmented system (z_b, v_b, z_h, v_h, axle.Fz, 1), and the h it is for.
     propagator: Option<(f64, Matrix6<f64>)>,
+    axle_force: AxleForce,
+    /// The axle force held at the start of the last step and that step's length, for
+    /// [`AxleForce::Extrapolated`].
+    last_axle_fz: Option<(f64, f64)>,
+    /// e^{A h} of the system augmented with the force's rate, and the h it is for.
+    ramp_propagator: Option<(f64, SMatrix<f64, 7, 7>)>,
 }
 
 /// Relative difference of step sizes within which [`QuarterCar::step`] reuses its propagator.
@@ -175,6 +216,9 @@ impl QuarterCar {
             road_x: 0.0,
             time: 0.0,
             propagator: None,
+            axle_force: AxleForce::Held,
+            last_axle_fz: None,
+            ramp_propagator: None,
         };
         car.place_unloaded();
         Ok(car)
@@ -205,6 +249,42 @@ impl QuarterCar {
         self.road_x
     }
 
+    pub fn axle_force(&self) -> AxleForce {
+        self.axle_force
+    }
+
+    /// How the axle force acts over the next steps.
+    pub fn set_axle_force(&mut self, axle_force: AxleForce) {
+        self.axle_force = axle_force;
+    }
+
+    /// The axle force held at the start of the last step and that step's length (`None` before
+    /// the first step and after a placement): what [`AxleForce::Extrapolated`] extrapolates from.
+    pub fn last_axle_force(&self) -> Option<(f64, f64)> {
+        self.last_axle_fz
+    }
+
+    /// Sets [`Self::last_axle_force`] (for FMU state snapshots). Rejected if a value is not
+    /// finite or the step is not > 0.
+    pub fn set_last_axle_force(&mut self, last: Option<(f64, f64)>) -> Result<(), QuarterCarError> {
+        if let Some((fz, h)) = last
+            && !(fz.is_finite() && h.is_finite() && h > 0.0)
+        {
+            return Err(QuarterCarError::InvalidState);
+        }
+        self.last_axle_fz = last;
+        Ok(())
+    }
+
+    /// The rate of the axle force over the next step: (F_k - F_{k-1}) / H_{k-1} when
+    /// extrapolating after a first step, else 0.
+    pub fn axle_force_rate(&self) -> f64 {
+        match (self.axle_force, self.last_axle_fz) {
+            (AxleForce::Extrapolated, Some((last, h))) => (self.inputs.axle_fz - last) / h,
+            _ => 0.0,
+        }
+    }
+
     /// Sets the state and the road coordinate (for FMU state snapshots). Rejected if any value
     /// is not finite.
     pub fn set_state(&mut self, state: State, road_x: f64) -> Result<(), QuarterCarError> {
@@ -231,6 +311,7 @@ impl QuarterCar {
     pub fn place_unloaded(&mut self) {
         let hub_z = self.params.road.height(self.road_x) + self.params.radius;
         self.state = State { body_z: hub_z + self.params.suspension_length, body_vz: 0.0, hub_z, hub_vz: 0.0 };
+        self.last_axle_fz = None;
     }
 
     /// The closed-form static equilibrium on the road at the current x, for a tire whose contact
@@ -264,6 +345,7 @@ impl QuarterCar {
         let e = self.equilibrium(contact_w);
         self.state = State { body_z: e.body_z, body_vz: 0.0, hub_z: e.hub_z, hub_vz: 0.0 };
         self.inputs = inputs;
+        self.last_axle_fz = None;
         Ok(())
     }
 
@@ -288,15 +370,23 @@ impl QuarterCar {
             }
             ContactModel::External => (0.0, 0.0, 0.0),
         };
+        let hub_az = (suspension_force + self.inputs.axle_fz) / p.hub_mass - p.gravity;
+        let body_az = -suspension_force / p.body_mass - p.gravity;
+        // d/dt of hub_az: (F_s' + axle.Fz') / m_h, F_s' = k_s (v_b - v_h) + c_s (a_b - a_h).
+        let suspension_rate =
+            p.suspension_stiffness * (s.body_vz - s.hub_vz) + p.suspension_damping * (body_az - hub_az);
+        let hub_jerk = (suspension_rate + self.axle_force_rate()) / p.hub_mass;
+        let last_step = self.last_axle_fz.map_or(0.0, |(_, h)| h);
         Outputs {
             hub_x: self.road_x,
             hub_vx: p.road_speed(),
             hub_z: s.hub_z,
             hub_vz: s.hub_vz,
-            hub_az: (suspension_force + self.inputs.axle_fz) / p.hub_mass - p.gravity,
+            hub_az,
+            hub_az_mid: hub_az + 0.5 * last_step * hub_jerk,
             body_z: s.body_z,
             body_vz: s.body_vz,
-            body_az: -suspension_force / p.body_mass - p.gravity,
+            body_az,
             suspension_force,
             contact_fz,
             penetration,
@@ -325,9 +415,10 @@ impl QuarterCar {
         a
     }
 
-    /// Advances by h with the axle force held: exactly (matrix exponential of the augmented
-    /// linear system, rebuilt only when h changes by more than [`PROPAGATOR_REUSE`] relative), so the quarter car adds no step error of
-    /// its own. The road coordinate advances by omega r h. On error the car is unchanged.
+    /// Advances by h with the axle force held, or ramped as [`AxleForce::Extrapolated`] says:
+    /// exactly (matrix exponential of the augmented linear system, rebuilt only when h changes
+    /// by more than [`PROPAGATOR_REUSE`] relative), so the quarter car adds no step error of its
+    /// own. The road coordinate advances by omega r h. On error the car is unchanged.
     pub fn step(&mut self, h: f64) -> Result<(), QuarterCarError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(QuarterCarError::InvalidStep(h));
@@ -339,18 +430,32 @@ impl QuarterCar {
         // (||A||_inf = 1.6e3 1/s, the hub's row): an O(1e-13) relative error per step, far below
         // the coupling error (O(H), 1e-5 relative) and near the rounding of the product itself.
         // The key stays h_0, so the reuse cannot drift. Equal h gives bit-equal results as before.
-        let phi = match self.propagator {
-            Some((key, phi)) if (h - key).abs() <= PROPAGATOR_REUSE * key => phi,
-            _ => {
-                let phi = (self.generator() * h).exp();
-                self.propagator = Some((h, phi));
-                phi
-            }
-        };
         let s = &self.state;
-        let y = Vector6::new(s.body_z, s.body_vz, s.hub_z, s.hub_vz, self.inputs.axle_fz, 1.0);
-        let y = phi * y;
-        let next = State { body_z: y[0], body_vz: y[1], hub_z: y[2], hub_vz: y[3] };
+        let rate = self.axle_force_rate();
+        let next = if rate == 0.0 {
+            let phi = match self.propagator {
+                Some((key, phi)) if (h - key).abs() <= PROPAGATOR_REUSE * key => phi,
+                _ => {
+                    let phi = (self.generator() * h).exp();
+                    self.propagator = Some((h, phi));
+                    phi
+                }
+            };
+            let y = phi * Vector6::new(s.body_z, s.body_vz, s.hub_z, s.hub_vz, self.inputs.axle_fz, 1.0);
+            State { body_z: y[0], body_vz: y[1], hub_z: y[2], hub_vz: y[3] }
+        } else {
+            let phi = match self.ramp_propagator {
+                Some((key, phi)) if (h - key).abs() <= PROPAGATOR_REUSE * key => phi,
+                _ => {
+                    let phi = (self.ramp_generator() * h).exp();
+                    self.ramp_propagator = Some((h, phi));
+                    phi
+                }
+            };
+            let y0 = SVector::<f64, 7>::from([s.body_z, s.body_vz, s.hub_z, s.hub_vz, self.inputs.axle_fz, rate, 1.0]);
+            let y = phi * y0;
+            State { body_z: y[0], body_vz: y[1], hub_z: y[2], hub_vz: y[3] }
+        };
         let road_x = self.road_x + self.params.road_speed() * h;
         if ![next.body_z, next.body_vz, next.hub_z, next.hub_vz, road_x].iter().all(|v| v.is_finite()) {
             return Err(QuarterCarError::InvalidState);
@@ -358,7 +463,26 @@ impl QuarterCar {
         self.state = next;
         self.road_x = road_x;
         self.time += h;
+        // Extrapolating, the force acting now is the ramp's end, until a new one is set.
+        self.last_axle_fz = Some((self.inputs.axle_fz, h));
+        self.inputs.axle_fz += rate * h;
         Ok(())
+    }
+
+    /// The generator of the system augmented with the axle force's rate, y = (z_b, v_b, z_h,
+    /// v_h, axle.Fz, axle.Fz', 1): [`Self::generator`] with axle.Fz' = y_6 and a rate of zero
+    /// rate, so that e^{A h} steps the car exactly under a force ramp.
+    pub fn ramp_generator(&self) -> SMatrix<f64, 7, 7> {
+        let a = self.generator();
+        let mut g = SMatrix::<f64, 7, 7>::zeros();
+        for i in 0..5 {
+            for j in 0..5 {
+                g[(i, j)] = a[(i, j)];
+            }
+            g[(i, 6)] = a[(i, 5)];
+        }
+        g[(4, 5)] = 1.0;
+        g
     }
 }
 
@@ -406,6 +530,80 @@ mod tests {
         }
         assert!((car.time() - 0.05).abs() < 1e-15);
         assert!((car.road_x() - 0.05 * 60.0 * 0.285).abs() < 1e-15);
+    }
+
+    #[test]
+    fn extrapolated_force_steps_a_ramp_exactly() {
+        // Axle forces set on a ramp F_k = 3000 + 2e5 t_k N: extrapolated, every step after the
+        // first (held) is the exact solution under that ramp. Against RK4 with the ramp written
+        // out (0.05 s in 20000 steps: error ~1e-14 per unit): 1e-11 m and 1e-9 m/s, as above.
+        let mut car = QuarterCar::new(QuarterCarParameters::default()).unwrap();
+        car.set_axle_force(AxleForce::Extrapolated);
+        let (h, slope) = (1e-3, 2e5);
+        let force = |t: f64| 3000.0 + slope * t;
+        car.set_inputs(Inputs { axle_fz: force(0.0), ..Default::default() }).unwrap();
+        car.step(h).unwrap();
+        assert_eq!(car.axle_force_rate(), 0.0, "the same input twice: no rate");
+        let s = car.state();
+        let mut y = [s.body_z, s.body_vz, s.hub_z, s.hub_vz];
+        let p = *car.parameters();
+        let n = 20000;
+        let dt = 0.05 / n as f64;
+        let f = |t: f64, y: &[f64; 4]| {
+            let fs =
+                p.suspension_stiffness * (y[0] - y[2] - p.suspension_length) + p.suspension_damping * (y[1] - y[3]);
+            [y[1], -fs / p.body_mass - p.gravity, y[3], (fs + force(t)) / p.hub_mass - p.gravity]
+        };
+        let add = |y: &[f64; 4], k: &[f64; 4], s: f64| std::array::from_fn::<f64, 4, _>(|i| y[i] + s * k[i]);
+        for i in 0..n {
+            let t = h + i as f64 * dt;
+            let k1 = f(t, &y);
+            let k2 = f(t + dt / 2.0, &add(&y, &k1, dt / 2.0));
+            let k3 = f(t + dt / 2.0, &add(&y, &k2, dt / 2.0));
+            let k4 = f(t + dt, &add(&y, &k3, dt));
+            y = std::array::from_fn(|i| y[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        }
+        // The first extrapolated step needs the last value: set F(h) after the held first step
+        // F(0), then F(2h), ... The held first step is the same in both.
+        let mut car2 = car.clone();
+        car2.set_last_axle_force(Some((force(0.0), h))).unwrap();
+        for k in 1..=50 {
+            car2.set_inputs(Inputs { axle_fz: force(k as f64 * h), ..Default::default() }).unwrap();
+            assert!((car2.axle_force_rate() - slope).abs() < 1e-6 * slope, "{}", car2.axle_force_rate());
+            car2.step(h).unwrap();
+        }
+        let s = car2.state();
+        let got = [s.body_z, s.body_vz, s.hub_z, s.hub_vz];
+        for i in 0..4 {
+            let tol = if i % 2 == 0 { 1e-11 } else { 1e-9 };
+            assert!((got[i] - y[i]).abs() < tol, "component {i}: {} vs {}", got[i], y[i]);
+        }
+        // hub_az_mid predicts hub_az half a step ahead: against the car stepped h / 2 along the
+        // same ramp it is off by (h / 2)^2 / 2 d2(hub_az)/dt2, measured 0.5 % of the change it
+        // predicts; bound 2 %. (A wrong sign or factor of the jerk misses by 100 %.)
+        let o = car2.outputs();
+        let mut half = car2.clone();
+        half.step(h / 2.0).unwrap();
+        let actual = half.outputs().hub_az;
+        let miss = (o.hub_az_mid - actual).abs() / (actual - o.hub_az).abs();
+        assert!(miss < 0.02, "{} {} {actual}: {miss}", o.hub_az, o.hub_az_mid);
+        // Held, the same inputs give a different answer: the test can tell the two apart.
+        let mut held = car.clone();
+        held.set_axle_force(AxleForce::Held);
+        for k in 1..=50 {
+            held.set_inputs(Inputs { axle_fz: force(k as f64 * h), ..Default::default() }).unwrap();
+            held.step(h).unwrap();
+        }
+        assert!((held.state().hub_z - y[2]).abs() > 1e-7, "{} vs {}", held.state().hub_z, y[2]);
+        // A placement forgets the last value; bad values are refused.
+        car2.place_unloaded();
+        assert_eq!(car2.last_axle_force(), None);
+        assert!(car2.set_last_axle_force(Some((f64::NAN, h))).is_err());
+        assert!(car2.set_last_axle_force(Some((1.0, 0.0))).is_err());
+        for m in AxleForce::ALL {
+            assert_eq!(AxleForce::from_code(m.code()), Some(m));
+        }
+        assert_eq!(AxleForce::from_code(2), None);
     }
 
     #[test]

@@ -20,7 +20,7 @@ pub mod car;
 pub mod params;
 pub mod road;
 
-pub use car::{Equilibrium, Inputs, Outputs, QuarterCar, QuarterCarError, State, contact_force};
+pub use car::{AxleForce, Equilibrium, Inputs, Outputs, QuarterCar, QuarterCarError, State, contact_force};
 pub use params::{
     ContactModel, Parameter, ParameterError, QuarterCarParameters, default_ring_mass, default_ring_radius,
 };
