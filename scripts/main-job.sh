@@ -3,7 +3,11 @@
 # FMU, the physics core's reference example, and the paper's cases run through the FMU with fmpy.
 # Writes results/ (one CSV and one PNG per figure, table2.csv, mode_convergence.*, summary.json).
 # Then the cleat run: the tire FMU on the quarter-car FMU in libcosim (systems/quarter-car), into
-# results/cosim/ (cleat.csv, cleat_forces.png, cleat_deflection.png, cleat_summary.json).
+# results/cosim/ (cleat.csv, cleat_forces.png, cleat_deflection.png, cleat_summary.json), and the
+# road-mode cleat run: the road-mode tire FMU on the quarter car in road mode at H = 1 ms
+# (systems/quarter-car-road) beside the point contact at 1e-4 s, into results/road/
+# (road_cleat.csv, point_cleat.csv, road_cleat_forces.png, road_cleat_motion.png,
+# road_cleat_summary.json).
 # Then a small ride study: the half car on two road-mode tires over ISO 8608 roads, on a local
 # dask cluster of two workers, into results/ride/ (ride.csv, runs/, ride_wk_rms.png, ride_psd.png).
 # Extra arguments go to scripts/paper_cases.py, e.g. `--docs docs/figures` (the figures of
@@ -29,13 +33,17 @@ cargo build --release -q --example reference
 echo "== main job: the paper's cases through fmpy"
 .venv/bin/python scripts/paper_cases.py --out results/ --fmu "$fmu" --reference target/release/examples/reference "$@"
 
-echo "== main job: the quarter-car FMU and the system files (target/ssp/, target/osp/quarter-car/)"
+echo "== main job: the quarter-car and road-tire FMUs and the system files (target/ssp/, target/osp/)"
 cargo run --release -q -p fmu-build -- --model quarter-car >/dev/null
-cargo build --release -q --example cosim_reference
+cargo run --release -q -p fmu-build -- --model ref-tire-road >/dev/null
+cargo build --release -q --example cosim_reference --example road_cosim_reference
 .venv/bin/python scripts/cosim_system.py --pack
 
 echo "== main job: the cleat run through libcosim"
 .venv/bin/python scripts/cleat_run.py --out results/cosim --reference target/release/examples/cosim_reference
+
+echo "== main job: the road-mode cleat run through libcosim, beside the point contact"
+.venv/bin/python scripts/road_cleat_run.py --out results/road --reference target/release/examples/road_cosim_reference
 
 echo "== main job: the ride study (half car, two road-mode tires; results/ride/)"
 cargo run --release -q -p fmu-build -- --model ref-tire-road >/dev/null

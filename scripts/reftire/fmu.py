@@ -70,7 +70,8 @@ class ModelDescription:
 
 
 def typed_value(kind: str, value, name: str = "value"):
-    """value (text, or a number) as the Python value of an FMI `kind` (Real, Integer, Boolean)."""
+    """value (text, or a number) as the Python value of an FMI `kind` (Real, Integer, Boolean,
+    String)."""
     try:
         if kind == "Integer":
             return int(value)
@@ -83,6 +84,8 @@ def typed_value(kind: str, value, name: str = "value"):
             return bool(value)
         if kind == "Real":
             return float(value)
+        if kind == "String":
+            return str(value)
     except ValueError as e:
         raise ValueError(f"{name} = {value!r} is not a valid {kind}: {e}") from None
     raise ValueError(f"{name}: variables of type {kind} cannot be set here")
@@ -185,7 +188,7 @@ def libcosim_variables(execution, index: int) -> dict:
 
 def set_initial_value(execution, index: int, variable, value) -> None:
     """Sets the start value of a slave's variable with the setter of its type (Integer, Boolean,
-    Real); value is text (as on a command line) or a number. RuntimeError if libcosim refuses it."""
+    Real, String); value is text (as on a command line) or a number. RuntimeError if libcosim refuses it."""
     from libcosimpy.CosimEnums import CosimVariableType
 
     name = variable.name.decode()
@@ -196,6 +199,8 @@ def set_initial_value(execution, index: int, variable, value) -> None:
         ok = execution.boolean_initial_value(index, variable.reference, typed_value("Boolean", value, name))
     elif vtype == CosimVariableType.REAL:
         ok = execution.real_initial_value(index, variable.reference, typed_value("Real", value, name))
+    elif vtype == CosimVariableType.STRING:
+        ok = execution.string_initial_value(index, variable.reference, typed_value("String", value, name))
     else:
         raise ValueError(f"{name}: variables of type {vtype.name} cannot be set here")
     if not ok:

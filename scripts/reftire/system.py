@@ -15,16 +15,19 @@ road-mode tires) each describe their system as a `System` and call its `main`.
 - OspSystemStructure.xml: the same components, start values and connections. Its sources are file
   names: the file is meant to sit next to the FMUs (written there by `pack`).
 
-Several components may share one FMU file (two instances of one tire): it is packed once.
+Several components may share one FMU file (two instances of one tire): it is packed once. Files
+of `resources` go into the packed FMU's resources/ folder (a road file for the road-mode tire,
+whose relative road.file it looks up there first).
 """
 
 from __future__ import annotations
 
 import argparse
-import shutil
+import dataclasses
+import io
 import sys
 import zipfile
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
@@ -73,6 +76,11 @@ class System:
     osp_out_dir: Path  # the OSP directory: OspSystemStructure.xml next to the FMUs
     build_hint: str  # how to build missing FMUs
     extra_files: dict[str, Callable[[], str]] = field(default_factory=dict)  # committed file name -> text
+    resources: dict[str, list[Path]] = field(default_factory=dict)  # FMU file -> files for its resources/
+
+    def with_step(self, step: float) -> System:
+        """The same system at another communication step (an OSP file fixes the step)."""
+        return dataclasses.replace(self, step=step)
 
     @property
     def ssd_path(self) -> Path:
@@ -242,35 +250,61 @@ class System:
         (OspSystemStructure.xml next to copies of the FMUs). Returns (ssp, osp_dir)."""
         ssp = self.ssp_out if ssp is None else ssp
         osp_dir = self.osp_out_dir if osp_dir is None else osp_dir
-        paths = self.fmus(fmu_dir)
+        packed = {name: self.fmu_bytes(name, path) for name, path in self.fmus(fmu_dir).items()}
         ssp.parent.mkdir(parents=True, exist_ok=True)
         tmp = ssp.with_suffix(".ssp.tmp")
         with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
             z.writestr("SystemStructure.ssd", self.ssd())
-            for name, path in paths.items():
-                z.write(path, f"resources/{name}")
+            for name, data in packed.items():
+                z.writestr(f"resources/{name}", data)
         tmp.replace(ssp)
         osp_dir.mkdir(parents=True, exist_ok=True)
         (osp_dir / "OspSystemStructure.xml").write_text(self.osp())
-        for name, path in paths.items():
-            shutil.copyfile(path, osp_dir / name)
+        for name, data in packed.items():
+            (osp_dir / name).write_bytes(data)
         return ssp, osp_dir
+
+    def fmu_bytes(self, fmu: str, path: Path) -> bytes:
+        """The FMU file as packed: with this system's `resources` for it in its resources/."""
+        data = path.read_bytes()
+        extra = self.resources.get(fmu, [])
+        if not extra:
+            return data
+        added = {f"resources/{f.name}" for f in extra}
+        buf = io.BytesIO()
+        with zipfile.ZipFile(io.BytesIO(data)) as src, zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as dst:
+            for item in src.infolist():
+                if item.filename not in added:
+                    dst.writestr(item, src.read(item.filename))
+            for f in extra:
+                dst.write(f, f"resources/{f.name}")
+        return buf.getvalue()
 
     def main(self, argv, doc: str, root: Path, fmu_dir: Path) -> int:
         """The generator's command line: write the files, or --check them, or also --pack."""
-        ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
-        ap.add_argument("--check", action="store_true", help="only check that the committed files are current")
-        ap.add_argument("--pack", action="store_true", help="also pack the .ssp and the OSP directory under target/")
-        ap.add_argument("--fmu-dir", type=Path, default=fmu_dir)
-        args = ap.parse_args(argv)
-        me = Path(self.generator).stem
-        if args.check:
-            bad = self.stale()
-            for p in bad:
-                print(f"{me}: {p.relative_to(root)} is stale: run {self.generator}", file=sys.stderr)
-            return 1 if bad else 0
-        self.write(root)
-        if args.pack:
-            ssp, osp_dir = self.pack(args.fmu_dir)
-            print(f"{me}: packed {ssp.relative_to(root)} and {osp_dir.relative_to(root)}/")
-        return 0
+        return main([self], argv, doc, root, fmu_dir)
+
+
+def main(systems: Sequence[System], argv, doc: str, root: Path, fmu_dir: Path) -> int:
+    """A generator's command line for its systems: write their files, or --check them, or also
+    --pack each."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--check", action="store_true", help="only check that the committed files are current")
+    ap.add_argument("--pack", action="store_true", help="also pack the .ssp and the OSP directory under target/")
+    ap.add_argument("--fmu-dir", type=Path, default=fmu_dir)
+    args = ap.parse_args(argv)
+    if args.check:
+        bad = 0
+        for system in systems:
+            for p in system.stale():
+                print(f"{Path(system.generator).stem}: {p.relative_to(root)} is stale: run {system.generator}",
+                      file=sys.stderr)
+                bad += 1
+        return 1 if bad else 0
+    for system in systems:
+        system.write(root)
+    if args.pack:
+        for system in systems:
+            ssp, osp_dir = system.pack(args.fmu_dir)
+            print(f"{Path(system.generator).stem}: packed {ssp.relative_to(root)} and {osp_dir.relative_to(root)}/")
+    return 0

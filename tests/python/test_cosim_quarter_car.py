@@ -111,19 +111,22 @@ def max_diff(a: dict, b: dict, pairs=PAIRS) -> dict[str, float]:
 
 
 def test_committed_system_files_are_current():
-    assert cs.stale() == [], "systems/quarter-car is stale: run .venv/bin/python scripts/cosim_system.py"
+    # Both systems: systems/quarter-car and systems/quarter-car-road.
+    assert {s.name for s in cs.SYSTEMS} == {"quarter-car", "quarter-car-road"}
+    assert cs.stale() == [], "systems/ is stale: run .venv/bin/python scripts/cosim_system.py"
 
 
-def test_system_files_are_valid(tmp_path):
+@pytest.mark.parametrize("system", cs.SYSTEMS, ids=lambda s: s.name)
+def test_system_files_are_valid(tmp_path, system):
     from fmpy.ssp.ssd import read_ssd
     from lxml import etree
 
     # The SSD against fmpy's SSP 1.0 schema (read_ssd validates), in an archive of its own.
     ssp = tmp_path / "ssd_only.ssp"
     with zipfile.ZipFile(ssp, "w") as z:
-        z.write(cs.SSD, "SystemStructure.ssd")
+        z.write(system.ssd_path, "SystemStructure.ssd")
     ssd = read_ssd(str(ssp))
-    assert [c.name for c in ssd.system.elements] == list(cs.COMPONENTS)
+    assert [c.name for c in ssd.system.elements] == list(system.components)
     # The OSP file against the schema libcosim validates it with (embedded in libcosimc).
     import libcosimpy
 
@@ -132,7 +135,7 @@ def test_system_files_are_valid(tmp_path):
     j = lib.find(b"</xs:schema>", i) + len(b"</xs:schema>")
     assert 0 < i < j, "no OSP schema found in libcosimc.so"
     schema = etree.XMLSchema(etree.fromstring(lib[i:j]))
-    assert schema.validate(etree.parse(str(cs.OSP))), schema.error_log
+    assert schema.validate(etree.parse(str(system.osp_path))), schema.error_log
 
 
 def test_system_matches_the_fmus(fmu_dir):

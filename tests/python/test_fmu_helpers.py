@@ -67,7 +67,7 @@ def test_a_missing_variable_is_named():
 @pytest.mark.parametrize(
     "kind, text, value",
     [("Boolean", "true", True), ("Boolean", "0", False), ("Boolean", " False ", False), ("Integer", "30", 30),
-     ("Real", "1e-4", 1e-4), ("Boolean", 1, True), ("Integer", 2.0, 2)],
+     ("Real", "1e-4", 1e-4), ("Boolean", 1, True), ("Integer", 2.0, 2), ("String", "cleat.csv", "cleat.csv")],
 )
 def test_typed_value(kind, text, value):
     got = rf.typed_value(kind, text)
@@ -78,7 +78,7 @@ def test_typed_value(kind, text, value):
     "kind, text, message",
     [("Boolean", "yes", "init.equilibrium = 'yes' is not a valid Boolean"),
      ("Integer", "1.5", "init.equilibrium = '1.5' is not a valid Integer"),
-     ("String", "x", "variables of type String cannot be set")],
+     ("Enumeration", "x", "variables of type Enumeration cannot be set")],
 )
 def test_a_bad_value_is_named(kind, text, message):
     with pytest.raises(ValueError, match=message):
