@@ -22,6 +22,12 @@
 //! equilibrium start puts the hub at road.z(0) + `ring.r` - `tire.static_deflection` (a
 //! parameter: the road-mode tire settles its ring for the hub's height, so an input from it
 //! would close a loop in initialization).
+//!
+//! `axle.extrapolation` = 1 ([`quarter_car::AxleForce::Extrapolated`]) extrapolates axle.Fz
+//! linearly from the values set at the last two communication points; until a new value is set
+//! after a step, the outputs use the force the ramp has reached (a Jacobi master reads them
+//! first). `hub.az_mid` is the hub acceleration predicted for the middle of the next step. With
+//! both, a road-mode tire couples at second order (docs/road.md, "Co-simulation").
 
 pub mod description;
 
