@@ -152,3 +152,48 @@ fn fmu_states_keep_the_mode_and_the_deflection() {
     };
     assert_eq!(reals(&restored), reals(&m));
 }
+
+#[test]
+fn extrapolated_axle_force_follows_its_ramp_until_set_and_survives_a_state() {
+    let mut m = road_mode(TIRE_STATIC_DEFLECTION_START);
+    assert_eq!(m.get_integer(&var("axle.extrapolation")), Some(0));
+    let e = m.set_integer(&var("axle.extrapolation"), 2).unwrap_err();
+    assert_eq!(
+        e,
+        "parameter axle.extrapolation = 2 is not allowed: it must be 0 (held) or 1 (extrapolated linearly from the \
+         last two values); the value was not set"
+    );
+    m.set_integer(&var("axle.extrapolation"), 1).unwrap();
+    let p = QuarterCarParameters::default();
+    let (f0, h) = (p.static_axle_force(), 1e-3);
+    set(&mut m, "axle.Fz", f0).unwrap();
+    m.exit_initialization(&log()).unwrap();
+    // The first step holds f0; then 100 N more: a ramp of 100 N per step.
+    m.do_step(0.0, h, &log()).unwrap();
+    set(&mut m, "axle.Fz", f0 + 100.0).unwrap();
+    let az = get(&m, "hub.az");
+    m.do_step(h, h, &log()).unwrap();
+    let fs = get(&m, "suspension.F");
+    // Not set again: the outputs use the ramp's end, f0 + 200 N (a Jacobi master reads them
+    // before it sets the next value); the input reads back as set. Rounding: 1e-12 m/s2.
+    let expected = (fs + f0 + 200.0) / p.hub_mass - p.gravity;
+    assert!((get(&m, "hub.az") - expected).abs() < 1e-12, "{} vs {expected}", get(&m, "hub.az"));
+    assert_eq!(get(&m, "axle.Fz"), f0 + 100.0);
+    assert!(get(&m, "hub.az") > az);
+    // hub.az_mid leads hub.az by half a step of its rate, here mostly the force's 1e5 N/s / m_h.
+    let lead = (get(&m, "hub.az_mid") - get(&m, "hub.az")) / (0.5 * h);
+    assert!((lead - 1e5 / p.hub_mass).abs() < 0.1 * 1e5 / p.hub_mass, "{lead}");
+    // Set, the value set acts at once.
+    set(&mut m, "axle.Fz", f0).unwrap();
+    assert!((get(&m, "hub.az") - ((fs + f0) / p.hub_mass - p.gravity)).abs() < 1e-12);
+    // A state keeps the ramp: the restored instance steps as the original (bit for bit).
+    let bytes = snapshot::serialize(FmiState::StepComplete, &m, quarter_car_fmu::guid()).unwrap();
+    let (_, mut restored) = snapshot::deserialize(&bytes, quarter_car_fmu::guid(), &instantiate()).unwrap();
+    for model in [&mut m, &mut restored] {
+        model.do_step(2.0 * h, h, &log()).unwrap();
+        model.do_step(3.0 * h, h, &log()).unwrap();
+    }
+    assert_eq!(get(&restored, "hub.z"), get(&m, "hub.z"));
+    assert_eq!(get(&restored, "hub.az_mid"), get(&m, "hub.az_mid"));
+    assert_eq!(restored.get_integer(&var("axle.extrapolation")), Some(1));
+}
