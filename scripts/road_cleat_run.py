@@ -10,7 +10,7 @@ contact) over the same cleat at its H = 1e-4 s. 0.256 s each.
 Writes into --out: road_cleat.csv and point_cleat.csv (every recorded value of both FMUs at every
 communication point, from scripts/cosim_system_run.py), road_cleat_forces.png (axle.Fz of both
 systems and the road-mode monolithic reference; the road-mode tire's contact.Fz),
-road_cleat_motion.png (hub and body heights), and road_cleat_summary.json (peaks; the road-mode
+road_cleat_motion.png (hub and body heights from their static ones), and road_cleat_summary.json (peaks; the road-mode
 run's error against its monolithic reference, relative to the swing of axle.Fz). The reference is
 examples/road_cosim_reference.rs (built with cargo if missing; --reference none skips it).
 """
@@ -128,12 +128,11 @@ def main(argv=None) -> int:
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 3.4))
-    ax.plot(t * 1e3, road["qc.hub.z"] * 1e3, label="hub.z, road mode")
-    ax.plot(tp * 1e3, point["qc.hub.z"] * 1e3, lw=1, label="hub.z, point contact")
-    ax.plot(t * 1e3, (road["qc.body.z"] - cs.COMPONENTS["qc"][1]["suspension.l0"][1]) * 1e3, label="body.z - l0, road mode")
-    ax.plot(tp * 1e3, (point["qc.body.z"] - cs.COMPONENTS["qc"][1]["suspension.l0"][1]) * 1e3, lw=1,
-            label="body.z - l0, point contact")
-    finish(fig, ax, "t [ms]", "[mm]", "Hub and body over the cleat")
+    for res, tt, label, lw in [(road, t, "road mode", 1.5), (point, tp, "point contact", 1.0)]:
+        for name in ["hub.z", "body.z"]:
+            x = res[f"qc.{name}"]
+            ax.plot(tt * 1e3, (x - x[0]) * 1e3, lw=lw, label=f"{name} - static, {label}")
+    finish(fig, ax, "t [ms]", "[mm]", "Hub and body over the cleat, from their static heights")
     fig.savefig(args.out / "road_cleat_motion.png", dpi=120)
     plt.close(fig)
 
