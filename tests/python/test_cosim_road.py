@@ -164,7 +164,8 @@ def test_stable_at_1_ms_within_2_percent_of_the_swing(run, reference, engine):
     res, ref = run(engine), reference(H)
     e, rel = error(res, ref)
     # Issue 14: at most 2 % at 1 ms; measured 1.694 % (54.1 N of a 3191 N swing): coupling
-    # 1.54 % plus the tire's substep error. Held (axle.extrapolation = 0) it is 3.5 %.
+    # 1.54 % plus the tire's substep error. Held (axle.extrapolation = 0) the coupling alone is
+    # 3.55 % (test_the_coupling_is_second_order_extrapolated_and_first_order_held).
     assert rel <= 0.02, (e, rel)
     assert rel > 0.012, "far better than measured: is the reference the run itself?"
     # Stable: after the cleat (t > 0.2 s) the error has decayed to 0.5 % of the swing (measured
@@ -230,3 +231,12 @@ def test_road_cleat_run_writes_the_main_job_results(fmu_dir, tmp_path):
     # force is lower than the point contact's (measured 5055 N against 6351 N).
     assert abs(road["axle.Fz"]["static"] - point["axle.Fz"]["static"]) < 1e-3
     assert road["axle.Fz"]["max"] < point["axle.Fz"]["max"]
+
+
+def test_fmpy_simulate_ssp_is_refused_for_the_road_system(fmu_dir, tmp_path):
+    # simulate_ssp cannot set the String road.file and starts the tire's hub.z at 0 (docs/road.md,
+    # "fmpy"): the runner says so and names the engine to use.
+    ssp, _ = SYSTEM.pack(fmu_dir, ssp=tmp_path / "road.ssp", osp_dir=tmp_path / "osp")
+    proc = subprocess.run([sys.executable, str(RUNNER), "fmpy", str(ssp), str(tmp_path / "out.csv"), "--system",
+                           SYSTEM.name], capture_output=True, text=True, timeout=60)
+    assert proc.returncode != 0 and "use fmpy-loop" in proc.stderr, proc.stderr
