@@ -14,7 +14,10 @@
 //!
 //! Road mode ([`ContactModel::External`]): a road-mode tire carries the road and its contact. The
 //! quarter car then has no contact of its own; it takes only `axle.Fz` and gives the tire its
-//! hub's road coordinate, height, velocities and `hub.az`.
+//! hub's road coordinate, height, velocities and `hub.az`. With [`AxleForce::Extrapolated`] it
+//! extrapolates the axle force linearly over each step, and `Outputs::hub_az_mid` is the hub
+//! acceleration for the middle of the next step: with both, a road-mode tire couples at second
+//! order (docs/road.md, "Co-simulation").
 
 pub mod car;
 pub mod params;
