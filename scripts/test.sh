@@ -12,8 +12,8 @@ for model in ref-tire quarter-car ref-tire-road half-car; do
 done
 # The physics core's outputs, which the Python tests compare the FMU with.
 cargo build --release -q --example reference
-# The quarter-car system's references (monolithic, in-process masters), for tests/python.
-cargo build --release -q --example cosim_reference
+# The quarter-car systems' references (monolithic, in-process masters), for tests/python.
+cargo build --release -q --example cosim_reference --example road_cosim_reference
 cargo test --workspace
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python
