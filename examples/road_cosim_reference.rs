@@ -14,14 +14,14 @@
 //!   tire's hub.az the car's hub.az or (`--mid 1`, the default when extrapolating) its
 //!   hub.az_mid, as systems/quarter-car-road connects them.
 //!
-//! `--no-reference` writes `jacobi.csv` only. Both start as the FMUs do: the car at rest on `--deflection` (the FMU's
-//! `tire.static_deflection`), the tire settled under that hub. Rows at t_k = k step, k = 1 ..
-//! stop/step. `--static-deflection` prints the road tire's static deflection under the car's
+//! `--no-reference` writes `jacobi.csv` only. Both start as the FMUs do: the car at rest on
+//! `--deflection` (the FMU's `tire.static_deflection`), the tire settled under that hub. Rows at
+//! t_k = k step, k = 1 .. stop/step. `--static-deflection` prints the road tire's static deflection under the car's
 //! static load on a flat road (secant iterations on the settled axle force) and exits.
 //!
 //!     cargo run --release --example road_cosim_reference -- OUT_DIR [--road FILE] [--stop 0.256]
-//!         [--step 1e-3] [--contact-h 2.5e-4] [--extrapolation 0|1] [--mid 0|1] [--fine 1e-5] [--levels 2|3] [--no-reference]
-//!         [--deflection D] [--omega 60]
+//!         [--step 1e-3] [--contact-h 2.5e-4] [--extrapolation 0|1] [--mid 0|1] [--fine 1e-5]
+//!         [--levels 2|3] [--no-reference] [--deflection D] [--omega 60]
 //!     cargo run --release --example road_cosim_reference -- --static-deflection [--omega 60]
 
 use quarter_car::{AxleForce, ContactModel, Inputs, Outputs, QuarterCar, QuarterCarParameters, RoadProfile};
