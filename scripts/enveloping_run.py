@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Enveloping: the road-mode tire FMU rolled quasi-statically at 1 m/s over the plank of
+roads/plank.rdf (10 mm high, 20 mm long, sharp edges, 1 m ahead) and over a 50 mm step, its hub
+held 16.5 mm below the unloaded radius (about the quarter car's static wheel load), beside the
+point-contact quarter car (systems/quarter-car in libcosim, H = 1e-4 s) over the same obstacles
+at the same speed.
+
+    .venv/bin/python scripts/enveloping_run.py [--out results/road]
+
+Writes into --out: enveloping.csv (travel, axle.Fz and axle.Fx of the road tire, axle.Fz of the
+point-contact quarter car, for each obstacle), enveloping_plank.png, enveloping_step.png and
+enveloping_summary.json, and prints where each force starts to rise (docs/road.md, "Enveloping").
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cosim_system as cs  # noqa: E402
+from reftire.fmu import log, read_csv, road_tire_description  # noqa: E402
+
+ROOT = cs.ROOT
+RUNNER = ROOT / "scripts" / "cosim_system_run.py"
+SPEED = 1.0  # m/s: quasi-static
+DEFLECTION = 0.0165  # m: the road tire's hub below its unloaded radius, about 3.3 kN
+START, X0, X1 = 1.0, 0.5, 1.5  # m: the obstacle's leading edge, the travel shown
+H_TIRE = 1e-3  # s: the road tire's communication step (1 mm of travel)
+OBSTACLES = {
+    # name: (road file of the road tire, quarter-car road profile: height, length)
+    "plank": (ROOT / "roads" / "plank.rdf", 0.010, 0.020),
+    "step": (None, 0.050, 100.0),  # a plank longer than the run: a step with a sharp edge
+}
+
+STEP_RDF = """[MDI_HEADER]
+FILE_TYPE = 'rdf'
+FILE_VERSION = 5.00
+[UNITS]
+LENGTH = 'meter'
+[MODEL]
+ROAD_TYPE = 'plank'
+[PARAMETERS]
+HEIGHT = 0.05
+START = 1.0
+LENGTH = 100.0
+BEVEL_EDGE_LENGTH = 0.0
+"""
+
+
+def road_tire_roll(fmu: Path, road_file: Path, work: Path) -> dict[str, np.ndarray]:
+    """The road tire FMU through fmpy, hub held at its height, rolling from X0 to X1."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    unzipped = extract(str(fmu), unzipdir=str(work / "road_tire"))
+    md = read_model_description(unzipped)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="road_tire")
+    slave.instantiate()
+    r = road_tire_description().start("ring.r")
+    hub = ["hub.x", "hub.z", "hub.vx"]
+    slave.setString([vr["road.file"]], [str(road_file)])
+    slave.setReal([vr["omega"]], [SPEED / r])
+    slave.setReal([vr[n] for n in hub], [X0, r - DEFLECTION, SPEED])
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    outputs = ["axle.Fz", "axle.Fx", "contact.Fz", "contact.length"]
+    steps = int(round((X1 - X0) / (SPEED * H_TIRE)))
+    rows = []
+    for k in range(steps):
+        t = k * H_TIRE
+        slave.setReal([vr["hub.x"]], [X0 + SPEED * t])
+        slave.doStep(t, H_TIRE)
+        rows.append([X0 + SPEED * (t + H_TIRE), *slave.getReal([vr[n] for n in outputs])])
+    slave.terminate()
+    slave.freeInstance()
+    a = np.array(rows)
+    return {"x": a[:, 0], **{n: a[:, i + 1] for i, n in enumerate(outputs)}}
+
+
+def quarter_car_roll(fmu_dir: Path, height: float, length: float, work: Path, name: str) -> dict[str, np.ndarray]:
+    """The point-contact quarter car (tire FMU + quarter-car FMU) in libcosim over the obstacle."""
+    _, osp_dir = cs.pack(fmu_dir, ssp=work / f"{name}.ssp", osp_dir=work / f"osp_{name}")
+    omega = SPEED / cs.TIRE_RING_R
+    sets = ["qc.road.profile=4", f"qc.road.height={height!r}", f"qc.road.length={length!r}",
+            f"qc.road.start={START!r}", f"qc.omega={omega!r}", f"tire.omega={omega!r}"]
+    out = work / f"qc_{name}.csv"
+    cmd = [sys.executable, str(RUNNER), "libcosim-osp", str(osp_dir), str(out), "--stop", repr(X1 / SPEED)]
+    for s in sets:
+        cmd += ["--set", s]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"enveloping_run: libcosim failed:\n{proc.stdout}{proc.stderr}")
+    res = read_csv(out)
+    keep = res["qc.road.x"] >= X0
+    return {"x": res["qc.road.x"][keep], "axle.Fz": res["tire.axle.Fz"][keep]}
+
+
+def onset(x: np.ndarray, fz: np.ndarray, share: float = 0.02) -> float:
+    """The first travel at which the force has risen by `share` of its largest rise."""
+    rise = fz - fz[0]
+    return float(x[np.argmax(rise > share * rise.max())])
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", type=Path, default=ROOT / "results" / "road")
+    ap.add_argument("--fmu-dir", type=Path, default=cs.FMU_DIR)
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    summary: dict = {"speed_m_s": SPEED, "hub_deflection_m": DEFLECTION, "obstacle_start_m": START}
+    columns: dict[str, np.ndarray] = {}
+    with tempfile.TemporaryDirectory(prefix="enveloping_") as tmp:
+        work = Path(tmp)
+        for name, (road_file, height, length) in OBSTACLES.items():
+            if road_file is None:
+                road_file = work / "step_50mm.rdf"
+                road_file.write_text(STEP_RDF)
+            tire = road_tire_roll(args.fmu_dir / "ref_tire_road.fmu", road_file, work / name)
+            qc = quarter_car_roll(args.fmu_dir, height, length, work, name)
+            columns[f"{name}.x"] = tire["x"]
+            columns[f"{name}.road_tire.axle.Fz"] = tire["axle.Fz"]
+            columns[f"{name}.road_tire.axle.Fx"] = tire["axle.Fx"]
+            qc_fz = np.interp(tire["x"], qc["x"], qc["axle.Fz"])
+            columns[f"{name}.point_contact_quarter_car.axle.Fz"] = qc_fz
+            s = {
+                "road_tire_onset_m": onset(tire["x"], tire["axle.Fz"]),
+                "point_contact_onset_m": onset(tire["x"], qc_fz),
+                "road_tire_peak_rise_N": float(tire["axle.Fz"].max() - tire["axle.Fz"][0]),
+                "point_contact_peak_rise_N": float(qc_fz.max() - qc_fz[0]),
+                "road_tire_fx_min_N": float(tire["axle.Fx"].min()),
+                "road_tire_fx_max_N": float(tire["axle.Fx"].max()),
+                "half_patch_m": float(0.5 * tire["contact.length"][0]),
+            }
+            summary[name] = s
+            log(f"== {name}: road tire rises at x = {s['road_tire_onset_m']:.3f} m (half patch {s['half_patch_m']:.3f} m), "
+                f"by {s['road_tire_peak_rise_N']:.0f} N; point contact at {s['point_contact_onset_m']:.3f} m, "
+                f"by {s['point_contact_peak_rise_N']:.0f} N")
+
+            fig, (ax_z, ax_x) = plt.subplots(2, 1, figsize=(7, 5.6), sharex=True)
+            ax_z.plot(tire["x"], tire["axle.Fz"], label="road-mode tire, hub held")
+            ax_z.plot(tire["x"], qc_fz, "--", lw=1, label="point-contact quarter car (libcosim, H = 1e-4 s)")
+            ax_z.axvline(START, color="k", lw=0.6, ls=":")
+            ax_z.set_ylabel("axle.Fz [N]")
+            ax_z.legend(fontsize=7)
+            ax_z.grid(alpha=0.3)
+            ax_x.plot(tire["x"], tire["axle.Fx"], label="road-mode tire, hub held")
+            ax_x.axvline(START, color="k", lw=0.6, ls=":")
+            ax_x.set_ylabel("axle.Fx [N]")
+            ax_x.set_xlabel("hub travel x [m] (obstacle's leading edge at the dotted line)")
+            ax_x.grid(alpha=0.3)
+            what = "plank 10 mm x 20 mm" if name == "plank" else "50 mm step"
+            ax_z.set_title(f"Enveloping a {what} at 1 m/s", fontsize=9)
+            fig.tight_layout()
+            fig.savefig(args.out / f"enveloping_{name}.png", dpi=120)
+            plt.close(fig)
+    n = min(len(v) for v in columns.values())
+    header = list(columns)
+    with open(args.out / "enveloping.csv", "w") as f:
+        f.write(",".join(header) + "\n")
+        for i in range(n):
+            f.write(",".join(repr(float(columns[h][i])) for h in header) + "\n")
+    (args.out / "enveloping_summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    log(f"  written: {args.out}/enveloping.csv, enveloping_plank.png, enveloping_step.png, enveloping_summary.json")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
