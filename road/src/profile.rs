@@ -205,7 +205,7 @@ mod tests {
 
     #[test]
     fn shapes() {
-        let [flat, step, cleat, sine] = profiles()[..] else { unreachable!() };
+        let [flat, step, cleat, sine, plank] = profiles()[..] else { unreachable!() };
         assert_eq!(flat.height(0.7), 0.0);
         assert_eq!(step.height(0.5), 0.0);
         assert!((step.height(0.7) - 0.01).abs() < 1e-15);
@@ -216,6 +216,12 @@ mod tests {
         assert!((sine.height(0.6) - 0.02).abs() < 1e-15);
         assert!(sine.height(1.1).abs() < 1e-15);
         assert_eq!(sine.height(0.4), 0.0);
+        // The plank: 0.02 high from 0.5 to 0.9, sharp edges.
+        assert_eq!(
+            (plank.height(0.49), plank.height(0.51), plank.height(0.89), plank.height(0.91)),
+            (0.0, 0.02, 0.02, 0.0)
+        );
+        assert_eq!(plank.slope(0.7), 0.0);
         // C1 at the ends of the step and the cleat.
         for p in [step, cleat] {
             for b in p.breakpoints() {
