@@ -454,8 +454,10 @@ impl FmuModel for RoadTireModel {
         Ok(())
     }
 
-    fn may_refuse(_var: &RoadVariable) -> bool {
-        true
+    /// The inputs (hub.* and omega) refuse only values that are not finite, which the kit
+    /// refuses before: a set of inputs needs no saved copy (no allocation on the step path).
+    fn may_refuse(var: &RoadVariable) -> bool {
+        var.causality != fmu_kit::Causality::Input
     }
 
     fn save_settable(&self) -> Settable {

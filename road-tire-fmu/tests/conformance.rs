@@ -31,6 +31,21 @@ impl Conformance for RoadTire {
     fn output_refusal_expected(message: &str) -> bool {
         message.contains("too large to represent") || message.contains("init.equilibrium = true:")
     }
+
+    /// road.file: the flat road, example roads (by absolute path, and relative to the working
+    /// directory, the package's), and files that must be refused: missing, broken in each way
+    /// the readers know (tests/roads/), and "text".
+    fn fuzz_strings() -> Vec<(String, bool)> {
+        let dir = env!("CARGO_MANIFEST_DIR");
+        let good = ["", "../roads/cleat.csv", "../roads/plank.rdf", "../roads/sine.rdf", "../roads/pot_hole.rdf"];
+        let broken = ["x_not_increasing.csv", "nan.csv", "malformed.rdf", "unknown_road_type.rdf", "missing_units.rdf"];
+        let mut strings: Vec<(String, bool)> = good.iter().map(|s| (s.to_string(), false)).collect();
+        strings.push((format!("{dir}/../roads/ramp.rdf"), false));
+        strings.extend(broken.iter().map(|f| (format!("{dir}/tests/roads/{f}"), true)));
+        strings.push(("no_such_road.rdf".to_owned(), true));
+        strings.push(("text".to_owned(), true));
+        strings
+    }
 }
 
 fmu_kit::conformance_suite!(RoadTire);

@@ -156,6 +156,8 @@ struct Driver<C: Conformance> {
     named: Vec<u32>,
     /// The Real inputs that take derivatives.
     derivatives: Vec<u32>,
+    /// The texts of [`Conformance::fuzz_strings`], and whether each must be refused.
+    strings: Vec<(CString, bool)>,
     first_unknown: u32,
 }
 
@@ -184,6 +186,7 @@ impl<C: Conformance> Driver<C> {
             settable: settable_reals::<M<C>>(),
             named: C::fuzz_names().iter().map(|n| vr::<M<C>>(n)).collect(),
             derivatives: if interpolates { real_inputs::<M<C>>() } else { Vec::new() },
+            strings: C::fuzz_strings().into_iter().map(|(s, refused)| (CString::new(s).unwrap(), refused)).collect(),
             first_unknown: M::<C>::table().len() as u32,
         }
     }
@@ -424,10 +427,14 @@ impl<C: Conformance> Driver<C> {
             op::SET_STRING => {
                 let n = (b.u8() % 2) as usize;
                 let r = [self.vr(b)];
-                let text = [c"text".as_ptr()];
+                // A field byte picks the text only where there is a choice, so that the sequences
+                // of a model with one text decode as before.
+                let pick = if self.strings.len() > 1 { b.u8() as usize % self.strings.len() } else { 0 };
+                let (text, refused) = &self.strings[pick];
+                let text = [text.as_ptr()];
                 // SAFETY: arrays of n elements.
                 let status = unsafe { fmi2SetString::<M<C>>(c, r.as_ptr(), n, text.as_ptr()) };
-                let bad = n > 0 && (!self.of_type(r[0], FmiType::String) || !self.settable_causality(r[0]));
+                let bad = n > 0 && (!self.of_type(r[0], FmiType::String) || !self.settable_causality(r[0]) || *refused);
                 self.check("fmi2SetString", k, state, status, bad);
             }
             op::GET_REAL => {

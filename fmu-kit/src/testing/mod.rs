@@ -92,6 +92,12 @@ pub trait Conformance: 'static {
         fuzz::REALS.to_vec()
     }
 
+    /// Fuzz: the texts fmi2SetString sets, each with whether it must be refused (default: one
+    /// text, "text", that may be refused or not; with more than one a field byte picks it).
+    fn fuzz_strings() -> Vec<(String, bool)> {
+        vec![("text".to_owned(), false)]
+    }
+
     /// Fuzz: a model-specific edit `which` (0 or 1) of the payload of a serialized state, reading
     /// its fields from `b`; returns whether the edited state must be refused.
     fn fuzz_edit(_which: u8, _b: &mut fuzz::Bytes, _payload: &mut serde_json::Value) -> bool {

@@ -1,0 +1,163 @@
+//! Concurrency: 24 road-tire instances stepping in 4 threads give bitwise the same results as
+//! the same instances stepped one after another.
+//!
+//! The instances differ in road file (every example of roads/ and the flat road), mode count,
+//! contact points, substep, tread stiffness, propagator, speed, hub height and communication
+//! step; their hub bobs along the run, and midway each one takes an FMU state, serializes it and
+//! restores the deserialized copy (which reads its road file again). All share one instance name.
+//! The comparison is on the bits of every output after every step.
+
+mod support;
+
+use support::*;
+
+const INSTANCES: usize = 24;
+const THREADS: usize = 4;
+const STEPS: usize = 120;
+
+const ROADS: [&str; 8] =
+    ["", "cleat.csv", "plank.rdf", "pot_hole.rdf", "ramp.rdf", "roof.rdf", "sine.rdf", "poly_line.rdf"];
+
+/// The parameters and inputs of instance `i`: a deterministic spread over their ranges.
+struct Case {
+    road: String,
+    modes: i32,
+    points: i32,
+    substep: f64,
+    tread_k: f64,
+    propagator: i32,
+    omega: f64,
+    hub_x: f64,
+    hub_z: f64,
+    h: f64,
+}
+
+fn case(i: usize) -> Case {
+    let f = i as f64;
+    let omega = 20.0 + 5.0 * f;
+    Case {
+        road: match ROADS[i % ROADS.len()] {
+            "" => String::new(),
+            name => road(name),
+        },
+        modes: [10, 20, 30][i % 3],
+        points: [11, 21, 31, 41][i % 4],
+        substep: [2.5e-4, 5e-4, 1e-4][i / 8 % 3],
+        tread_k: 2e6 + 1e5 * f,
+        propagator: 1 + (i / 2 % 2) as i32,
+        omega,
+        // Rolling onto each road's feature, which starts at x = 1 m or so.
+        hub_x: 0.8 + 0.01 * f,
+        hub_z: 0.262 + 0.0005 * f,
+        h: [1e-3, 5e-4][i % 2],
+    }
+}
+
+/// An instance with its case set, initialized, and its running time.
+struct Run {
+    fmu: RoadFmu,
+    case: Case,
+    t: f64,
+    /// The bits of every output after every step, folded (FNV-1a).
+    hash: u64,
+    steps: usize,
+}
+
+// SAFETY: an instance holds no thread-local or global state and the FMU needs no thread
+// affinity; here each one is used by one thread at a time (moved, never shared).
+unsafe impl Send for Run {}
+
+impl Run {
+    fn new(i: usize) -> Run {
+        let case = case(i);
+        let fmu = RoadFmu::try_new("road", false).expect("instantiate");
+        assert_eq!(set_road_file(&fmu, &case.road), OK, "{}", last_message());
+        assert_eq!(fmu.set_integer("modes", case.modes), OK);
+        assert_eq!(fmu.set_integer("contact.points", case.points), OK);
+        assert_eq!(fmu.set_integer("propagator", case.propagator), OK);
+        assert_eq!(fmu.set_real("contact.h", case.substep), OK);
+        assert_eq!(fmu.set_real("tread.k", case.tread_k), OK);
+        let speed = case.omega * 0.28;
+        assert_eq!(
+            fmu.set_reals(&["hub.x", "hub.z", "hub.vx", "omega"], &[case.hub_x, case.hub_z, speed, case.omega]),
+            OK
+        );
+        fmu.initialize();
+        take_messages();
+        Run { fmu, case, t: 0.0, hash: 0xcbf2_9ce4_8422_2325, steps: 0 }
+    }
+
+    /// One step, the hub bobbing by a millimetre.
+    fn step(&mut self) {
+        let s = (self.steps as f64 * 0.21).sin();
+        let x = self.case.hub_x + self.case.omega * 0.28 * self.t;
+        assert_eq!(self.fmu.set_reals(&["hub.x", "hub.z", "hub.vz"], &[x, self.case.hub_z + 1e-3 * s, 0.05 * s]), OK);
+        if self.steps == STEPS / 2 {
+            // Snapshot, serialize, restore the deserialized copy: the run continues unchanged.
+            let state = self.fmu.get_state();
+            let bytes = self.fmu.serialize(state);
+            let copy = self.fmu.deserialize(&bytes).expect("deserialize");
+            assert_eq!(self.fmu.set_state(copy), OK);
+            assert_eq!(self.fmu.free_state(copy), OK);
+            assert_eq!(self.fmu.free_state(state), OK);
+        }
+        let status = self.fmu.do_step(self.t, self.case.h);
+        assert_eq!(status, OK, "step {}: {}", self.steps, last_message());
+        self.t += self.case.h;
+        self.steps += 1;
+        for bits in output_bits(&self.fmu) {
+            for byte in bits.to_le_bytes() {
+                self.hash = (self.hash ^ byte as u64).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+        take_messages();
+    }
+
+    /// The final outputs, bit for bit, and the fold of all of them.
+    fn result(&self) -> (Vec<u64>, u64) {
+        (output_bits(&self.fmu), self.hash)
+    }
+}
+
+#[test]
+fn road_tires_in_four_threads_match_the_sequential_run_bitwise() {
+    let sequential: Vec<_> = (0..INSTANCES)
+        .map(|i| {
+            let mut run = Run::new(i);
+            for _ in 0..STEPS {
+                run.step();
+            }
+            run.result()
+        })
+        .collect();
+    // Created on the main thread, then moved to 4 threads, each stepping its 6 instances in
+    // turn, one step each round.
+    let mut groups: Vec<Vec<(usize, Run)>> = (0..THREADS).map(|_| Vec::new()).collect();
+    for i in 0..INSTANCES {
+        groups[i % THREADS].push((i, Run::new(i)));
+    }
+    let mut parallel: Vec<(usize, (Vec<u64>, u64))> = std::thread::scope(|s| {
+        let handles: Vec<_> = groups
+            .into_iter()
+            .map(|mut group| {
+                s.spawn(move || {
+                    for _ in 0..STEPS {
+                        for (_, run) in group.iter_mut() {
+                            run.step();
+                        }
+                    }
+                    group.into_iter().map(|(i, run)| (i, run.result())).collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().expect("a worker thread")).collect()
+    });
+    parallel.sort_by_key(|(i, _)| *i);
+    assert_eq!(parallel.len(), INSTANCES);
+    for (i, result) in parallel {
+        assert_eq!(result, sequential[i], "instance {i}");
+    }
+    // The instances really differ (a test of 24 copies of one run would prove less).
+    let distinct: std::collections::HashSet<u64> = sequential.iter().map(|(_, hash)| *hash).collect();
+    assert_eq!(distinct.len(), INSTANCES);
+}
