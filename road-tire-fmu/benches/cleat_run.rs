@@ -86,7 +86,7 @@ fn bench_step(
     let fmu = instance(modes, points);
     let (mut t, mut k) = (0.0, 0);
     let mut values = [0.0; 4];
-    let mut step = |t: f64, k: usize, values: &mut [f64; 4]| {
+    let step = |t: f64, k: usize, values: &mut [f64; 4]| {
         // SAFETY: live component, arrays of the stated lengths.
         unsafe {
             fmi2SetReal(fmu, inputs.as_ptr(), 7, path[k].as_ptr());
