@@ -32,6 +32,10 @@ impl Conformance for RoadTire {
         message.contains("too large to represent") || message.contains("init.equilibrium = true:")
     }
 
+    /// A step of 1 s takes 4000 contact substeps: runs of 64 such steps would take most of the
+    /// fuzzer's time.
+    const FUZZ_LONGEST_RUN_STEP: f64 = 1e-2;
+
     /// road.file: the flat road, example roads (by absolute path, and relative to the working
     /// directory, the package's), and files that must be refused: missing, broken in each way
     /// the readers know (tests/roads/), and "text".

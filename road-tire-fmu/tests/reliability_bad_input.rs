@@ -178,10 +178,12 @@ fn absurd_finite_kinematics_are_stepped_finite_or_refused_and_undone() {
                 assert_eq!(fmu.set_real(name, good), OK);
                 fmu.run(t, 1e-3, 20);
                 assert_eq!(output_bits(&fmu), expected, "{name} = {value}: the refused step left a trace");
+                eprintln!("{name} = {value:e}: refused: {message}");
             }
             status => {
                 assert!(status == OK || status == WARNING, "{name} = {value}: {status}");
                 // Finite, or refused when read because too large to represent: never NaN.
+                eprintln!("{name} = {value:e}: stepped, status {status}");
                 match fmu.outputs() {
                     Ok(values) => assert!(values.iter().all(|v| v.is_finite()), "{name} = {value}: {values:?}"),
                     Err(_) => assert!(last_message().contains("too large to represent"), "{name} = {value}"),

@@ -496,7 +496,7 @@ impl<C: Conformance> Driver<C> {
             }
             op::RUN => {
                 let n = b.u8() as usize % 64 + 1;
-                let h = b.pick(&STEPS[..6]);
+                let h = b.pick(&STEPS[..6]).min(C::FUZZ_LONGEST_RUN_STEP);
                 for _ in 0..n {
                     let t = self.time(k);
                     // SAFETY: live component.

@@ -92,6 +92,10 @@ pub trait Conformance: 'static {
         fuzz::REALS.to_vec()
     }
 
+    /// Fuzz: the longest step of a run of up to 64 steps (a single fmi2DoStep still takes any
+    /// size), for a model whose long steps are costly (default: no limit).
+    const FUZZ_LONGEST_RUN_STEP: f64 = f64::INFINITY;
+
     /// Fuzz: the texts fmi2SetString sets, each with whether it must be refused (default: one
     /// text, "text", that may be refused or not; with more than one a field byte picks it).
     fn fuzz_strings() -> Vec<(String, bool)> {
