@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Runs the FMI call-sequence fuzz test of the conformance suite (fmu_kit::testing::fuzz: random
 # call sequences through the generic fmi2 functions) under AddressSanitizer and LeakSanitizer for
-# a bounded time, FUZZ_SECONDS in all (default 60): half for the tire (tests/fmi_conformance.rs,
-# with its seed corpus in tests/fuzz_corpus/), a quarter for the quarter car
-# (quarter-car-fmu/tests/fmi_lifecycle.rs) and a quarter for the road-mode tire
-# (road-tire-fmu/tests/conformance.rs, its road.file set to example and broken road files), after
-# the in-process FMI tests. Any invalid access or leak fails the run.
+# a bounded time, FUZZ_SECONDS in all (default 60): two fifths for the tire (tests/fmi_conformance.rs,
+# with its seed corpus in tests/fuzz_corpus/), one fifth for the quarter car
+# (quarter-car-fmu/tests/fmi_lifecycle.rs) and two fifths for the road-mode tire
+# (road-tire-fmu/tests/conformance.rs, its road.file set to example and broken road files; its
+# sequences cost about 100 times the tire's), after the in-process FMI tests. Any invalid access
+# or leak fails the run.
 #
 # Stable Rust: RUSTC_BOOTSTRAP=1 lets it take -Zsanitizer=address; on x86_64 Linux neither nightly
 # nor -Zbuild-std is needed. --target keeps the flag off build scripts and proc macros. The build
@@ -21,11 +22,11 @@ export CARGO_PROFILE_TEST_DEBUG=line-tables-only
 export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1"
 target=x86_64-unknown-linux-gnu
 seconds="${FUZZ_SECONDS:-60}"
-tire_seconds=$((seconds / 2))
-quarter_car_seconds=$((seconds / 4))
+tire_seconds=$((seconds * 2 / 5))
+quarter_car_seconds=$((seconds / 5))
 road_seconds=$((seconds - tire_seconds - quarter_car_seconds))
 # The in-process FMI tests first (the suites but their fuzz tests, bad input in every state and
-# road files, threads): about 15 s for the tire, 30 s for the road tire.
+# road files, threads): about 15 s for the tire, 10 s for the road tire.
 cargo test -q --target "$target" --test fmi_lifecycle --test reliability_bad_input --test reliability_concurrency \
     --test fmi_conformance -- --skip random_call_sequences
 cargo test -q --target "$target" -p road-tire-fmu --test reliability_bad_input --test reliability_concurrency \
