@@ -19,7 +19,7 @@ if ls tests/python/test_*.py >/dev/null 2>&1; then
   .venv/bin/python -m pytest -q tests/python
 fi
 # Reliability (docs/reliability.md): the FMI call fuzzer under AddressSanitizer for 60 s (its own
-# build in target/asan, about 6 minutes from scratch), and the paper's case through fmpy under
-# valgrind memcheck (about 15 s).
+# build in target/asan, about 6 minutes from scratch), and the paper's case and the road tire's
+# cleat run through fmpy under valgrind memcheck (about 25 s).
 bash scripts/asan-fuzz.sh
 bash scripts/valgrind-fmpy.sh
