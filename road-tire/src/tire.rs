@@ -136,6 +136,9 @@ struct Buffers {
     forces: Vec<f64>,
     radial: Vec<f64>,
     tangential: Vec<f64>,
+    /// The bits of each point's (radial, tangential) projection the K x K maps were built for;
+    /// `None` when they must be rebuilt (new influence).
+    maps_of: Option<Vec<(u64, u64)>>,
 }
 
 impl Buffers {
@@ -155,6 +158,7 @@ impl Buffers {
             forces: v.clone(),
             radial: v.clone(),
             tangential: v,
+            maps_of: None,
         }
     }
 }
@@ -339,6 +343,9 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if self.influence_key != Some(key) {
             self.ring.influence(h, &self.angles, &mut self.influence);
             self.influence_key = Some(key);
+            if let Some(maps) = self.buffers.maps_of.as_mut() {
+                maps.clear();
+            }
         }
         let b = &mut self.buffers;
         self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
@@ -346,27 +353,47 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         for (g, &angle) in b.geometry.iter_mut().zip(&self.angles) {
             *g = point_geometry(&self.road, hub, omega, r, angle);
         }
-        // w and dw at i per unit normal force at j: the force acts along the road's normal.
-        let inf = &self.influence;
-        for i in 0..k {
-            for (j, g) in b.geometry.iter().enumerate() {
-                let e = i * k + j;
-                b.w_per_force[e] = inf.w_radial[e] * g.radial + inf.w_tangential[e] * g.tangential;
-                b.dw_per_force[e] = inf.dw_radial[e] * g.radial + inf.dw_tangential[e] * g.tangential;
-            }
-        }
         // dw/dphi by differences between neighbouring points (one-sided at the ends).
         let spacing = self.params.spacing();
         let derivative = |values: &[f64], i: usize, stride: usize, j: usize| {
             let (lo, hi) = (i.saturating_sub(1), (i + 1).min(k - 1));
             (values[hi * stride + j] - values[lo * stride + j]) / ((hi - lo) as f64 * spacing)
         };
-        for i in 0..k {
-            for j in 0..k {
-                b.slope_per_force[i * k + j] = derivative(&b.w_per_force, i, k, j);
-            }
-        }
         let (stiffness, damping) = (self.params.tread_stiffness, self.params.tread_damping);
+        // The K x K maps depend on the influence and on the points' projections only: where the
+        // road under every point kept its slope (a flat stretch), they are those of the last
+        // substep, bit for bit.
+        let projections = b.geometry.iter().map(|g| (g.radial.to_bits(), g.tangential.to_bits()));
+        let unchanged = b.maps_of.as_ref().is_some_and(|maps| maps.len() == k && maps.iter().copied().eq(projections));
+        if !unchanged {
+            // w and dw at i per unit normal force at j: the force acts along the road's normal.
+            let inf = &self.influence;
+            for i in 0..k {
+                for (j, g) in b.geometry.iter().enumerate() {
+                    let e = i * k + j;
+                    b.w_per_force[e] = inf.w_radial[e] * g.radial + inf.w_tangential[e] * g.tangential;
+                    b.dw_per_force[e] = inf.dw_radial[e] * g.radial + inf.dw_tangential[e] * g.tangential;
+                }
+            }
+            for i in 0..k {
+                for j in 0..k {
+                    b.slope_per_force[i * k + j] = derivative(&b.w_per_force, i, k, j);
+                }
+            }
+            for (i, g) in b.geometry.iter().enumerate() {
+                let ds = self.arc_lengths[i];
+                for j in 0..k {
+                    let e = i * k + j;
+                    let w = b.w_per_force[e];
+                    let dw = b.dw_per_force[e] - omega * b.slope_per_force[e];
+                    b.depth_map[e] = g.radial * w;
+                    b.force_map[e] = ds * g.radial * (stiffness * w + damping * dw);
+                }
+            }
+            let maps = b.maps_of.get_or_insert_with(|| Vec::with_capacity(k));
+            maps.clear();
+            maps.extend(b.geometry.iter().map(|g| (g.radial.to_bits(), g.tangential.to_bits())));
+        }
         for (i, g) in b.geometry.iter().enumerate() {
             let ds = self.arc_lengths[i];
             let free_slope = derivative(&b.w_free, i, 1, 0);
@@ -374,13 +401,6 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             let rate = g.depth_rate + g.radial * (b.dw_free[i] - omega * free_slope);
             b.depth_offset[i] = depth;
             b.force_offset[i] = ds * (stiffness * depth + damping * rate);
-            for j in 0..k {
-                let e = i * k + j;
-                let w = b.w_per_force[e];
-                let dw = b.dw_per_force[e] - omega * b.slope_per_force[e];
-                b.depth_map[e] = g.radial * w;
-                b.force_map[e] = ds * g.radial * (stiffness * w + damping * dw);
-            }
         }
         let report =
             solve::solve(&b.force_offset, &b.force_map, &b.depth_offset, &b.depth_map, &mut self.work, &mut b.forces);
