@@ -36,6 +36,19 @@ def numbers(text: str) -> list[float]:
     return [float(x) for x in re.findall(r"-?\d+\.\d+(?:e-?\d+)?", text)]
 
 
+def test_fmpy_road_snippet():
+    """The road-mode tire's snippet, from the repository root (its FMU and roads/plank.rdf)."""
+    fmu = ROOT / "target" / "fmu" / "ref_tire_road.fmu"
+    if not fmu.exists():
+        subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--model", "ref-tire-road"],
+                       cwd=ROOT, check=True)
+    flat, peak = numbers(run_python(snippet("fmpy-road"), ROOT))[:2]
+    # 20 mm on the flat road: 4292 N of road force less the ring's 64.1 N weight (docs/road.md,
+    # statics, rounded there to 1 N); the plank adds some 10 % at its peak (measured 13 %).
+    assert abs(flat - (4292 - 64.1)) < 10, flat
+    assert 1.05 * flat < peak < 1.5 * flat, (flat, peak)
+
+
 def test_fmpy_snippet(workdir):
     fz, w = numbers(run_python(snippet("fmpy"), workdir))[:2]
     assert abs(fz - 9989) < 1 and abs(w + 0.0284) < 5e-5
