@@ -5,35 +5,10 @@
 mod fmi_support;
 
 use fmi_support::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-struct Counting;
-
-thread_local! {
-    // Only the test's own thread is counted, per thread: the harness allocates on its own
-    // threads, and the tests run in parallel.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator and only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        }
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use fmu_kit::testing::allocations::{CountingAllocator, start_counting, stop_counting};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 #[test]
 fn stepping_and_reading_outputs_allocates_nothing() {
@@ -46,7 +21,7 @@ fn stepping_and_reading_outputs_allocates_nothing() {
     // The first pass builds the process-wide variable table (once); count from the second.
     for k in 0..1001 {
         if k == 1 {
-            COUNTING.with(|c| c.set(true));
+            start_counting();
         }
         let load = [1e4 + k as f64, 10.0, 0.5];
         // SAFETY: live component, arrays of the stated lengths.
@@ -60,8 +35,7 @@ fn stepping_and_reading_outputs_allocates_nothing() {
         }
         t += 1e-4;
     }
-    COUNTING.with(|c| c.set(false));
-    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+    assert_eq!(stop_counting(), 0);
 }
 
 #[test]
@@ -76,7 +50,7 @@ fn rebuilding_for_a_new_speed_or_step_allocates_nothing() {
     let mut t = fmu.run(0.0, 1e-4, 2);
     for k in 0..201 {
         if k == 1 {
-            COUNTING.with(|c| c.set(true));
+            start_counting();
         }
         let h = if k % 2 == 0 { 1e-4 } else { 2e-4 };
         let load = [200.0 + 0.5 * k as f64, 1e4];
@@ -91,9 +65,9 @@ fn rebuilding_for_a_new_speed_or_step_allocates_nothing() {
         }
         t += h;
     }
-    COUNTING.with(|c| c.set(false));
+    let allocations = stop_counting();
     assert!(values.iter().all(|v| v.is_finite()));
-    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+    assert_eq!(allocations, 0);
 }
 
 #[test]
@@ -109,7 +83,7 @@ fn point_loads_outputs_at_angles_and_the_influence_allocate_nothing() {
     let mut influence = Influence::default();
     for k in 0..201 {
         if k == 1 {
-            COUNTING.with(|c| c.set(true));
+            start_counting();
         }
         for (j, (load, &angle)) in loads.iter_mut().zip(&angles).enumerate() {
             *load = PointLoad::held(angle, 1e3 + (k + j) as f64, 10.0).ramped(if k % 2 == 0 { 1e4 } else { 0.0 }, 0.0);
@@ -121,7 +95,7 @@ fn point_loads_outputs_at_angles_and_the_influence_allocate_nothing() {
             tire.influence(1e-4, &angles, &mut influence).unwrap();
         }
     }
-    COUNTING.with(|c| c.set(false));
+    let allocations = stop_counting();
     assert!(at[3].w < 0.0, "loaded: {at:?}");
-    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+    assert_eq!(allocations, 0);
 }

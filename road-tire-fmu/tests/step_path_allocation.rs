@@ -5,37 +5,12 @@
 
 mod support;
 
+use fmu_kit::testing::allocations::{CountingAllocator, start_counting, stop_counting};
 use ref_tire_road::exports::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use support::*;
 
-struct Counting;
-
-thread_local! {
-    // Only the test's own thread is counted, per thread: the harness allocates on its own
-    // threads, and the tests run in parallel.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator and only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        }
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Allocations over `steps` steps of 1 ms rolling over roads/cleat.csv (from x = 0.7 m at
 /// 17 m/s: the cleat at 1.0-1.3 m is in the patch from about step 10 to 40), after `warm_up`
@@ -53,7 +28,7 @@ fn allocations_over_the_cleat(warm_up: usize, steps: usize, omega: impl Fn(usize
     let mut peak = 0.0f64;
     for k in 0..warm_up + steps {
         if k == warm_up {
-            COUNTING.with(|c| c.set(true));
+            start_counting();
         }
         let t = k as f64 * 1e-3;
         let x = [0.7 + 17.0 * t, 0.266, 17.0, 0.0, 0.0, 0.0, omega(k)];
@@ -65,8 +40,7 @@ fn allocations_over_the_cleat(warm_up: usize, steps: usize, omega: impl Fn(usize
         }
         peak = peak.max(values[3]);
     }
-    COUNTING.with(|c| c.set(false));
-    (ALLOCATIONS.with(|a| a.replace(0)), peak)
+    (stop_counting(), peak)
 }
 
 #[test]

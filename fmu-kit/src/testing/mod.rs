@@ -9,6 +9,7 @@
 //!   [`Conformance`] description of the model; [`conformance_suite!`](crate::conformance_suite)
 //!   expands them into `#[test]` functions.
 
+pub mod allocations;
 pub mod fuzz;
 pub mod generated_files;
 pub mod oracle;
