@@ -9,6 +9,7 @@
 
 mod support;
 
+use fmu_kit::testing::threads;
 use support::*;
 
 const INSTANCES: usize = 24;
@@ -86,7 +87,9 @@ impl Run {
         take_messages();
         Run { fmu, case, t: 0.0, hash: 0xcbf2_9ce4_8422_2325, steps: 0 }
     }
+}
 
+impl threads::Run for Run {
     /// One step, the hub bobbing by a millimetre.
     fn step(&mut self) {
         let s = (self.steps as f64 * 0.21).sin();
@@ -121,43 +124,5 @@ impl Run {
 
 #[test]
 fn road_tires_in_four_threads_match_the_sequential_run_bitwise() {
-    let sequential: Vec<_> = (0..INSTANCES)
-        .map(|i| {
-            let mut run = Run::new(i);
-            for _ in 0..STEPS {
-                run.step();
-            }
-            run.result()
-        })
-        .collect();
-    // Created on the main thread, then moved to 4 threads, each stepping its 6 instances in
-    // turn, one step each round.
-    let mut groups: Vec<Vec<(usize, Run)>> = (0..THREADS).map(|_| Vec::new()).collect();
-    for i in 0..INSTANCES {
-        groups[i % THREADS].push((i, Run::new(i)));
-    }
-    let mut parallel: Vec<(usize, (Vec<u64>, u64))> = std::thread::scope(|s| {
-        let handles: Vec<_> = groups
-            .into_iter()
-            .map(|mut group| {
-                s.spawn(move || {
-                    for _ in 0..STEPS {
-                        for (_, run) in group.iter_mut() {
-                            run.step();
-                        }
-                    }
-                    group.into_iter().map(|(i, run)| (i, run.result())).collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles.into_iter().flat_map(|h| h.join().expect("a worker thread")).collect()
-    });
-    parallel.sort_by_key(|(i, _)| *i);
-    assert_eq!(parallel.len(), INSTANCES);
-    for (i, result) in parallel {
-        assert_eq!(result, sequential[i], "instance {i}");
-    }
-    // The instances really differ (a test of 24 copies of one run would prove less).
-    let distinct: std::collections::HashSet<u64> = sequential.iter().map(|(_, hash)| *hash).collect();
-    assert_eq!(distinct.len(), INSTANCES);
+    threads::assert_threads_match_sequential(INSTANCES, THREADS, STEPS, Run::new);
 }

@@ -14,6 +14,7 @@ pub mod fuzz;
 pub mod generated_files;
 pub mod oracle;
 pub mod suite;
+pub mod threads;
 
 use crate::exports::*;
 use crate::fmi2::*;
