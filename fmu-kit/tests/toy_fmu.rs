@@ -119,6 +119,7 @@ impl FmuModel for Toy {
                 B::U => self.u,
                 B::Y if !(self.k * self.u).is_finite() => return Err("y = k u is too large to represent".into()),
                 B::Y => self.k * self.u,
+                B::X if !self.x.is_finite() => return Err("x = the integral of u is too large to represent".into()),
                 B::X => self.x,
                 _ => return Err("not a Real".into()),
             };
@@ -209,7 +210,7 @@ impl Conformance for ToyConformance {
     const STEP: f64 = 0.1;
 
     fn output_refusal_expected(message: &str) -> bool {
-        message.contains("y = k u is too large to represent")
+        message.contains("is too large to represent")
     }
 
     fn drive(fmu: &Fmu, k: usize) {
