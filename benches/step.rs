@@ -91,6 +91,18 @@ impl BareKernel {
     }
 
     fn step(&mut self, u0: f64, u1: f64) {
+        self.step_with::<false>(u0, u1)
+    }
+
+    /// The same with fused multiply-adds, compiled for AVX2 + FMA (the wide kernel's width).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,avx2,fma")]
+    fn step_wide(&mut self, u0: f64, u1: f64) {
+        self.step_with::<true>(u0, u1)
+    }
+
+    #[inline(always)]
+    fn step_with<const FUSED: bool>(&mut self, u0: f64, u1: f64) {
         let len = self.x[0].len();
         let (p, g) = (&self.phi, &self.gain);
         let [x0, x1, x2, x3] = &self.x;
@@ -100,7 +112,12 @@ impl BareKernel {
             let (p0, p1, p2, p3) = (&p[4 * i][..len], &p[4 * i + 1][..len], &p[4 * i + 2][..len], &p[4 * i + 3][..len]);
             let (g0, g1) = (&g[2 * i][..len], &g[2 * i + 1][..len]);
             for n in 0..len {
-                out[n] = p0[n] * x0[n] + p1[n] * x1[n] + p2[n] * x2[n] + p3[n] * x3[n] + g0[n] * u0 + g1[n] * u1;
+                out[n] = if FUSED {
+                    let x = g1[n].mul_add(u1, g0[n] * u0);
+                    p3[n].mul_add(x3[n], p2[n].mul_add(x2[n], p1[n].mul_add(x1[n], p0[n].mul_add(x0[n], x))))
+                } else {
+                    p0[n] * x0[n] + p1[n] * x1[n] + p2[n] * x2[n] + p3[n] * x3[n] + g0[n] * u0 + g1[n] * u1
+                };
             }
         }
         std::mem::swap(&mut self.x, &mut self.out);
@@ -121,13 +138,27 @@ fn bare_kernel(c: &mut Criterion) {
                 black_box(&kernel.x[1][1]);
             })
         });
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            group.bench_function(BenchmarkId::new("wide", n), |b| {
+                b.iter(|| {
+                    let load = loads[k & 1023];
+                    k += 1;
+                    // SAFETY: the CPU has AVX2 and FMA (checked above).
+                    unsafe { kernel.step_wide(load.contact_fz, load.contact_fx) };
+                    black_box(&kernel.x[1][1]);
+                })
+            });
+        }
     }
     group.finish();
 }
 
 /// fmi2SetReal (inputs) + fmi2DoStep + fmi2GetReal (axle force, contact deformation) through
 /// the exported C functions, as an importer calls them.
+/// The C ABI path runs the process's kernel variant (REF_TIRE_KERNEL, docs/performance.md).
 fn through_c_abi(c: &mut Criterion) {
+    eprintln!("kernel: {:?} ({})", ref_ring::kernel_variant(), ref_ring::kernel_selection().reason);
     let loads = seeded_loads();
     let vr = |name: &str| variables().iter().find(|v| v.name == name).unwrap().value_reference;
     let inputs = [vr("contact.Fz"), vr("contact.Fx")];
@@ -182,6 +213,38 @@ fn through_c_abi(c: &mut Criterion) {
             });
             fmi2FreeInstance(fmu);
         }
+    }
+    group.finish();
+}
+
+/// A road contact's step: K point loads set, a step, w, v, dw at the K angles; and the
+/// influence matrix of the K angles.
+fn point_loads(c: &mut Criterion) {
+    use ref_ring::{ContactDeformation, Influence, PointLoad};
+    let mut group = c.benchmark_group("point_loads");
+    for (n, k) in [(30, 9), (200, 9)] {
+        let mut t = tire(n);
+        let angles: Vec<f64> = (0..k).map(|j| -0.2 + 0.05 * j as f64).collect();
+        let mut loads: Vec<PointLoad> = angles.iter().map(|&a| PointLoad::held(a, 1e3, 10.0)).collect();
+        let mut at = vec![ContactDeformation::default(); k];
+        let mut step = 0;
+        group.bench_function(BenchmarkId::new(format!("step_K{k}"), n), |b| {
+            b.iter(|| {
+                step += 1;
+                loads[0].fz = 1e3 + (step & 1023) as f64;
+                t.set_point_loads(&loads).unwrap();
+                t.step(H).unwrap();
+                t.deformation_at(&angles, &mut at);
+                black_box(&at);
+            })
+        });
+        let mut influence = Influence::default();
+        group.bench_function(BenchmarkId::new(format!("influence_K{k}"), n), |b| {
+            b.iter(|| {
+                t.influence(H, &angles, &mut influence).unwrap();
+                black_box(influence.radial_hold()[0]);
+            })
+        });
     }
     group.finish();
 }
@@ -365,5 +428,5 @@ fn direct_integration(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, step_cost, bare_kernel, through_c_abi, rebuild, direct_integration);
+criterion_group!(benches, step_cost, bare_kernel, through_c_abi, point_loads, rebuild, direct_integration);
 criterion_main!(benches);

@@ -15,36 +15,232 @@
 //! ramp columns are stored per unit F_t and per unit f. The contact-point outputs are summed in
 //! the same pass.
 //!
-//! Where the generator of a mode has well separated eigenvalues s_1, s_2 with eigenvectors
-//! (1, nu_1), (1, nu_2), the mode is held in its eigencoordinates instead (a [`Basis`]):
-//! y = q1 + q2, y' = nu_1 q1 + nu_2 q2. The transition is then diagonal,
+//! Where the generator of a mode n >= 2 has well separated eigenvalues s_1, s_2 with
+//! eigenvectors (1, nu_1), (1, nu_2), the mode is held in its eigencoordinates instead (a
+//! [`Basis`]): y = q1 + q2, y' = nu_1 q1 + nu_2 q2. The transition is then diagonal,
 //! q_k+ = e^{i n Omega h} e^{s_k h} q_k + (inputs), half the arithmetic of the full 2x2 update.
-//! Block 0 (n = 0, 1, which carry the hub load and the axle outputs) is always held as (y, y').
+//! Modes n = 0, 1 (which carry the hub load and the axle outputs) are always held as (y, y').
 //!
-//! Modes are stored [`LANES`] to a block, real and imaginary parts in separate lanes, and the
-//! lanes are computed as SSE2 vectors (`wide::f64x2`, the baseline x86-64 target without
-//! `-C target-cpu`). Padding modes stay at rest.
+//! Modes are stored [`LANES`] to a block, real and imaginary parts in separate lanes. A block all
+//! of whose modes are in eigencoordinates takes the diagonal update; any other (block 0, and
+//! blocks with a mode near critical damping) the full 2x2 update, where an eigencoordinate lane
+//! has the transition diag(mu_1, mu_2). Padding modes stay at rest.
+//!
+//! Two compiled variants of the kernel exist ([`KernelVariant`]): the baseline x86-64 (SSE2,
+//! `wide::f64x4` as two SSE2 halves) and x86-64-v3 (AVX2 with FMA: 256-bit lanes and fused
+//! multiply-adds), chosen once per process from the CPU (`multiversion` does the dispatch). They
+//! do the same operations in the same order and differ only by the rounding of the fused
+//! multiply-adds.
 
 use num_complex::Complex64;
-use wide::f64x2;
+use std::ops::{Add, AddAssign, Mul, Sub};
+use std::sync::OnceLock;
 
 type C = Complex64;
 
 /// Modes per block.
-pub(crate) const LANES: usize = 2;
-type Lane = f64x2;
+pub(crate) const LANES: usize = 4;
+const _: () = assert!(LANES == 4, "Fused is written out for four lanes");
+
+/// One number of each of a block's [`LANES`] modes, aligned for 256-bit loads.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(32))]
+pub(crate) struct Lane([f64; LANES]);
+
+impl Lane {
+    const fn splat(value: f64) -> Self {
+        Self([value; LANES])
+    }
+
+    fn get(&self, k: usize) -> f64 {
+        self.0[k]
+    }
+
+    fn set(&mut self, k: usize, value: f64) {
+        self.0[k] = value;
+    }
+}
+
+/// A compiled variant of the step kernel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum KernelVariant {
+    /// Baseline x86-64 (SSE2), on every x86-64 CPU: bitwise reproducible across machines.
+    Baseline,
+    /// x86-64-v3: AVX2 with FMA (256-bit lanes, fused multiply-adds), where the CPU has them.
+    Wide,
+}
+
+impl KernelVariant {
+    /// Whether this CPU can run the variant.
+    pub fn is_available(self) -> bool {
+        match self {
+            KernelVariant::Baseline => true,
+            KernelVariant::Wide => wide_is_available(),
+        }
+    }
+}
+
+fn wide_is_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The environment variable that chooses the kernel variant: `baseline` forces the baseline
+/// kernel (bitwise reproducible across machines), `wide` or `auto` (or unset) takes the wide one
+/// where the CPU has AVX2 and FMA. Read once per process.
+pub const KERNEL_VARIABLE: &str = "REF_TIRE_KERNEL";
+
+/// The process's kernel variant and why it was chosen.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KernelSelection {
+    pub variant: KernelVariant,
+    /// E.g. "REF_TIRE_KERNEL is unset and the CPU has AVX2 and FMA".
+    pub reason: String,
+}
+
+/// The kernel variant new tires use: from [`KERNEL_VARIABLE`] and the CPU, decided once per
+/// process. An unknown value of the variable selects the baseline kernel (and says so in the
+/// reason).
+pub fn kernel_selection() -> &'static KernelSelection {
+    static SELECTION: OnceLock<KernelSelection> = OnceLock::new();
+    SELECTION.get_or_init(|| select(std::env::var(KERNEL_VARIABLE).ok().as_deref(), wide_is_available()))
+}
+
+/// [`kernel_selection`]'s variant.
+pub fn kernel_variant() -> KernelVariant {
+    kernel_selection().variant
+}
+
+fn select(setting: Option<&str>, wide: bool) -> KernelSelection {
+    use KernelVariant::{Baseline, Wide};
+    let cpu = if wide { "the CPU has AVX2 and FMA" } else { "the CPU lacks AVX2 or FMA" };
+    let (variant, reason) = match setting.map(str::trim) {
+        None | Some("") => (if wide { Wide } else { Baseline }, format!("{KERNEL_VARIABLE} is unset and {cpu}")),
+        Some(s) if s.eq_ignore_ascii_case("auto") || s.eq_ignore_ascii_case("wide") => {
+            (if wide { Wide } else { Baseline }, format!("{KERNEL_VARIABLE} = {s} and {cpu}"))
+        }
+        Some(s) if s.eq_ignore_ascii_case("baseline") => (Baseline, format!("{KERNEL_VARIABLE} = {s}")),
+        Some(s) => (
+            Baseline,
+            format!("{KERNEL_VARIABLE} = '{s}' is none of baseline, wide, auto: the baseline kernel is used"),
+        ),
+    };
+    KernelSelection { variant, reason }
+}
+
+/// The lane arithmetic of a kernel variant: [`LANES`] numbers at a time.
+trait Vector: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + AddAssign {
+    fn load(lane: &Lane) -> Self;
+    fn store(self) -> Lane;
+    fn splat(value: f64) -> Self;
+    /// self b + c (fused in the wide variant).
+    fn mul_add(self, b: Self, c: Self) -> Self;
+    /// c - self b (fused in the wide variant).
+    fn neg_mul_add(self, b: Self, c: Self) -> Self;
+}
+
+/// The baseline variant: two SSE2 halves, unfused.
+type Baseline = wide::f64x4;
+
+impl Vector for Baseline {
+    #[inline(always)]
+    fn load(lane: &Lane) -> Self {
+        wide::f64x4::from(lane.0)
+    }
+    #[inline(always)]
+    fn store(self) -> Lane {
+        Lane(self.to_array())
+    }
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        wide::f64x4::splat(value)
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        self * b + c
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        c - self * b
+    }
+}
+
+/// The wide variant: plain arrays that LLVM turns into 256-bit vectors under AVX2, with fused
+/// multiply-adds (`f64::mul_add`, one rounding).
+#[derive(Clone, Copy)]
+struct Fused([f64; LANES]);
+
+// Lane by lane, written out (no loops or closures), so that the SLP vectorizer sees four
+// isomorphic operations and makes one 256-bit operation of them.
+macro_rules! lanewise {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl $trait for Fused {
+            type Output = Fused;
+            #[inline(always)]
+            fn $method(self, other: Fused) -> Fused {
+                let (a, b) = (self.0, other.0);
+                Fused([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+            }
+        }
+    };
+}
+lanewise!(Add, add, +);
+lanewise!(Sub, sub, -);
+lanewise!(Mul, mul, *);
+
+impl AddAssign for Fused {
+    #[inline(always)]
+    fn add_assign(&mut self, other: Fused) {
+        *self = *self + other;
+    }
+}
+
+impl Vector for Fused {
+    #[inline(always)]
+    fn load(lane: &Lane) -> Self {
+        Fused(lane.0)
+    }
+    #[inline(always)]
+    fn store(self) -> Lane {
+        Lane(self.0)
+    }
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        Fused([value; LANES])
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        let (a, b, c) = (self.0, b.0, c.0);
+        Fused([a[0].mul_add(b[0], c[0]), a[1].mul_add(b[1], c[1]), a[2].mul_add(b[2], c[2]), a[3].mul_add(b[3], c[3])])
+    }
+    #[inline(always)]
+    fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        let (a, b, c) = (self.0, b.0, c.0);
+        Fused([
+            (-a[0]).mul_add(b[0], c[0]),
+            (-a[1]).mul_add(b[1], c[1]),
+            (-a[2]).mul_add(b[2], c[2]),
+            (-a[3]).mul_add(b[3], c[3]),
+        ])
+    }
+}
 
 /// (a_re + i a_im)(b_re + i b_im), lane by lane.
 #[inline(always)]
-fn cmul(a_re: Lane, a_im: Lane, b_re: Lane, b_im: Lane) -> (Lane, Lane) {
-    (a_re * b_re - a_im * b_im, a_re * b_im + a_im * b_re)
+fn cmul<V: Vector>(a_re: V, a_im: V, b_re: V, b_im: V) -> (V, V) {
+    (a_im.neg_mul_add(b_im, a_re * b_re), a_re.mul_add(b_im, a_im * b_re))
 }
 
-/// Sets lane k of a vector.
-fn set_lane(vector: &mut Lane, k: usize, value: f64) {
-    let mut lanes = vector.to_array();
-    lanes[k] = value;
-    *vector = f64x2::from(lanes);
+/// acc + (a_re + i a_im)(b_re + i b_im), lane by lane.
+#[inline(always)]
+fn cmul_add<V: Vector>((acc_re, acc_im): (V, V), a_re: V, a_im: V, b_re: V, b_im: V) -> (V, V) {
+    (a_im.neg_mul_add(b_im, a_re.mul_add(b_re, acc_re)), a_im.mul_add(b_re, a_re.mul_add(b_im, acc_im)))
 }
 
 /// The four numbers of each of [`LANES`] modes: (y, y'), or (q1, q2) in eigencoordinates.
@@ -54,6 +250,32 @@ struct StateBlock {
     p_im: Lane,
     r_re: Lane,
     r_im: Lane,
+}
+
+/// A [`StateBlock`] in registers.
+#[derive(Clone, Copy)]
+struct Block<V> {
+    p_re: V,
+    p_im: V,
+    r_re: V,
+    r_im: V,
+}
+
+impl<V: Vector> Block<V> {
+    #[inline(always)]
+    fn load(s: &StateBlock) -> Self {
+        Self { p_re: V::load(&s.p_re), p_im: V::load(&s.p_im), r_re: V::load(&s.r_re), r_im: V::load(&s.r_im) }
+    }
+
+    #[inline(always)]
+    fn store(self) -> StateBlock {
+        StateBlock {
+            p_re: self.p_re.store(),
+            p_im: self.p_im.store(),
+            r_re: self.r_re.store(),
+            r_im: self.r_im.store(),
+        }
+    }
 }
 
 /// One mode's eigencoordinates: (y, y') = (1, nu_1) q1 + (1, nu_2) q2 and q_k = rows[k] . (y, y'),
@@ -71,6 +293,14 @@ impl Eigenbasis {
         let d = nu[1] - nu[0];
         let rows = [[nu[1] / d, -1.0 / d], [-nu[0] / d, 1.0 / d]];
         Self { eigenvalues, nu, rows }
+    }
+
+    /// Whether the eigenvectors are far enough from parallel that the basis change costs at most
+    /// about a digit: |nu_1 - nu_2| >= 0.15 max |nu_k| (a condition number of ~13 or less).
+    /// Near critical damping they are nearly parallel (0.1 apart for zeta = 0.999); an
+    /// underdamped mode's are nearly opposite (2 apart).
+    fn is_well_conditioned(&self) -> bool {
+        (self.nu[0] - self.nu[1]).norm() >= 0.15 * self.nu[0].norm().max(self.nu[1].norm())
     }
 
     fn coordinates_of(&self, y: C, y_dot: C) -> (C, C) {
@@ -94,8 +324,9 @@ pub(crate) fn state_in_eigencoordinates(nu: [C; 2], q1: C, q2: C) -> (C, C) {
     (q1 + q2, nu[0] * q1 + nu[1] * q2)
 }
 
-/// How each mode is held: in eigencoordinates where every mode of its block (other than block
-/// 0) has an [`Eigenbasis`], else as (y, y').
+/// How each mode is held: modes n >= 2 with an [`Eigenbasis`] in eigencoordinates where every
+/// such mode of their block has one, the others as (y, y'); and which blocks are all in
+/// eigencoordinates (the diagonal update; block 0 never is).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Basis {
     modes: Vec<Option<Eigenbasis>>,
@@ -119,17 +350,19 @@ impl Basis {
     /// new ring speed allocates nothing).
     pub fn assign(&mut self, eigenbases: impl Iterator<Item = Option<Eigenbasis>>) {
         self.modes.clear();
-        self.modes.extend(eigenbases);
+        self.modes.extend(eigenbases.enumerate().map(|(n, e)| e.filter(|e| n >= 2 && e.is_well_conditioned())));
         let modes = self.modes.len();
         self.diagonal.clear();
         for b in 0..block_count(modes) {
-            let all = (b * LANES..((b + 1) * LANES).min(modes)).all(|n| self.modes[n].is_some());
-            self.diagonal.push(b > 0 && all);
-        }
-        for (n, mode) in self.modes.iter_mut().enumerate() {
-            if !self.diagonal[n / LANES] {
-                *mode = None;
+            // A block's modes (n >= 2) are all in eigencoordinates or none is: a mode whose
+            // neighbours are near critical damping is itself close to it, and its basis change
+            // costs digits.
+            let lanes = (b * LANES).max(2)..((b + 1) * LANES).min(modes);
+            let all = lanes.clone().all(|n| self.modes[n].is_some());
+            if !all {
+                lanes.for_each(|n| self.modes[n] = None);
             }
+            self.diagonal.push(b > 0 && all);
         }
     }
 
@@ -163,17 +396,16 @@ impl ModalState {
     /// Mode n's two complex numbers as held.
     pub fn held(&self, n: usize) -> (C, C) {
         let (b, k) = (&self.blocks[n / LANES], n % LANES);
-        let lane = |x: Lane| x.to_array()[k];
-        (C::new(lane(b.p_re), lane(b.p_im)), C::new(lane(b.r_re), lane(b.r_im)))
+        (C::new(b.p_re.get(k), b.p_im.get(k)), C::new(b.r_re.get(k), b.r_im.get(k)))
     }
 
     pub fn set_held(&mut self, n: usize, p: C, r: C) {
         assert!(n < self.modes, "mode {n} of {}", self.modes);
         let (b, k) = (&mut self.blocks[n / LANES], n % LANES);
-        set_lane(&mut b.p_re, k, p.re);
-        set_lane(&mut b.p_im, k, p.im);
-        set_lane(&mut b.r_re, k, r.re);
-        set_lane(&mut b.r_im, k, r.im);
+        b.p_re.set(k, p.re);
+        b.p_im.set(k, p.im);
+        b.r_re.set(k, r.re);
+        b.r_im.set(k, r.im);
     }
 
     /// (y, y') of mode n.
@@ -220,8 +452,8 @@ type InputColumn = [Lane; 4];
 /// The step coefficients of [`LANES`] modes.
 #[derive(Clone, Copy, Debug, Default)]
 struct StepBlock {
-    /// e^{i n Omega h} T: re and im of T00, T01, T10, T11; in eigencoordinates re and im of
-    /// e^{i n Omega h} e^{s_1 h} and e^{i n Omega h} e^{s_2 h}, then zeros.
+    /// e^{i n Omega h} T: re and im of T00, T01, T10, T11 (an eigencoordinate lane: T00 = mu_1,
+    /// T11 = mu_2); in a diagonal block re and im of mu_k = e^{i n Omega h} e^{s_k h}, then zeros.
     transition: [Lane; 8],
     tangential_hold: InputColumn,
     radial_hold: InputColumn,
@@ -245,7 +477,7 @@ pub(crate) struct StepTable {
 
 fn set_column(column: &mut InputColumn, k: usize, to_p: C, to_r: C) {
     for (lane, value) in column.iter_mut().zip([to_p.re, to_p.im, to_r.re, to_r.im]) {
-        set_lane(lane, k, value);
+        lane.set(k, value);
     }
 }
 
@@ -275,11 +507,12 @@ impl StepTable {
         let (b, k) = (n / LANES, n % LANES);
         let block = &mut self.blocks[b];
         let eigen = basis.mode(n);
+        let zero = C::new(0.0, 0.0);
         let entries: [C; 4] = match eigen {
             // e^{i n Omega h} e^{s h} with one rounding of the phase.
             Some(e) => {
                 let [mu1, mu2] = e.eigenvalues.map(|s| C::from_polar((s.re * h).exp(), s.im * h + rotation));
-                [mu1, mu2, C::new(0.0, 0.0), C::new(0.0, 0.0)]
+                if basis.diagonal[b] { [mu1, mu2, zero, zero] } else { [mu1, zero, zero, mu2] }
             }
             None => {
                 let rotor = C::from_polar(1.0, rotation);
@@ -287,8 +520,8 @@ impl StepTable {
             }
         };
         for (entry, t) in entries.into_iter().enumerate() {
-            set_lane(&mut block.transition[2 * entry], k, t.re);
-            set_lane(&mut block.transition[2 * entry + 1], k, t.im);
+            block.transition[2 * entry].set(k, t.re);
+            block.transition[2 * entry + 1].set(k, t.im);
         }
         let held = |v: &nalgebra::Vector2<C>| eigen.map_or((v[0], v[1]), |e| e.coordinates_of(v[0], v[1]));
         let (hold, ramp) = (held(&step.hold), held(&step.ramp));
@@ -298,7 +531,7 @@ impl StepTable {
         set_column(&mut ramp_block.tangential, k, ramp.0 * tangential, ramp.1 * tangential);
         set_column(&mut ramp_block.radial, k, ramp.0 * radial, ramp.1 * radial);
         if n == 1 {
-            assert!(eigen.is_none(), "block 0 is held as (y, y')");
+            assert!(eigen.is_none(), "n = 1 is held as (y, y')");
             self.hub_hold = [step.hold[0], step.hold[1]];
             self.hub_ramp = [step.ramp[0], step.ramp[1]];
         }
@@ -306,11 +539,13 @@ impl StepTable {
 }
 
 /// Contact-point output weights of [`LANES`] modes: w = sum w_y Im y, v = sum Re y,
-/// dw = sum (d_0 p_re + d_1 p_im + d_2 r_re + d_3 r_im) over the held lanes.
+/// dw = sum (d_0 p_re + d_1 p_im + d_2 r_re + d_3 r_im) over the held lanes. In a block that is
+/// not diagonal, y = p + r_weight r (r_weight 1 on an eigencoordinate lane, else 0).
 #[derive(Clone, Copy, Debug, Default)]
 struct OutputBlock {
     w_y: Lane,
     dw: [Lane; 4],
+    r_weight: Lane,
 }
 
 /// The weights of the contact-point outputs at one ring speed.
@@ -331,7 +566,8 @@ impl OutputTable {
     /// `omega`, held as `basis` says: w = -n Im y, dw = -n Im(rate_y y + rate_y_dot y' + i n Omega y).
     pub fn set(&mut self, n: usize, rate_y: C, rate_y_dot: C, omega: f64, basis: &Basis) {
         let (block, k, nf) = (&mut self.blocks[n / LANES], n % LANES, n as f64);
-        set_lane(&mut block.w_y, k, -nf);
+        block.w_y.set(k, -nf);
+        block.r_weight.set(k, if basis.mode(n).is_some() { 1.0 } else { 0.0 });
         // dw on (Re y, Im y, Re y', Im y').
         let d = [-nf * (rate_y.im + nf * omega), -nf * rate_y.re, -nf * rate_y_dot.im, -nf * rate_y_dot.re];
         let held = match basis.mode(n) {
@@ -344,7 +580,7 @@ impl OutputTable {
             None => d,
         };
         for (lane, value) in block.dw.iter_mut().zip(held) {
-            set_lane(lane, k, value);
+            lane.set(k, value);
         }
         let rate = rate_y + C::new(0.0, nf * omega);
         self.rates[n] = match basis.mode(n) {
@@ -399,38 +635,51 @@ impl ModalLoads {
     /// Adds a point load at e^{i (phi_j - phi0)} = `rotor`: tangential F_t and radial f held, and
     /// their changes over the step. The powers rotor^n come from repeated multiplication (a
     /// relative rounding of about n eps, as in the Horner sums of the profile).
-    pub fn add_point(
-        &mut self,
-        rotor: C,
-        (tangential, radial): (f64, f64),
-        (tangential_change, radial_change): (f64, f64),
-    ) {
-        let ramped = tangential_change != 0.0 || radial_change != 0.0;
-        self.ramped |= ramped;
-        let mut lanes = [C::new(1.0, 0.0); LANES];
-        for k in 1..LANES {
-            lanes[k] = lanes[k - 1] * rotor;
+    pub fn add_point(&mut self, kernel: KernelVariant, rotor: C, held: (f64, f64), change: (f64, f64)) {
+        self.ramped |= change.0 != 0.0 || change.1 != 0.0;
+        match kernel {
+            KernelVariant::Baseline => add_point_baseline(&mut self.blocks, rotor, held, change),
+            KernelVariant::Wide => v3::add_point_wide(&mut self.blocks, rotor, held, change),
         }
-        let (mut power_re, mut power_im) = (f64x2::from(lanes.map(|p| p.re)), f64x2::from(lanes.map(|p| p.im)));
-        let stride = lanes[LANES - 1] * rotor;
-        let (stride_re, stride_im) = (f64x2::splat(stride.re), f64x2::splat(stride.im));
-        let mut order = f64x2::from(std::array::from_fn::<f64, LANES, _>(|k| k as f64));
-        let lanes_f = f64x2::splat(LANES as f64);
-        let (t, f) = (f64x2::splat(tangential), f64x2::splat(radial));
-        let (dt, df) = (f64x2::splat(tangential_change), f64x2::splat(radial_change));
-        for block in &mut self.blocks {
-            // (F_t + i n f) rotor^n.
-            let nf = order * f;
-            block.re += t * power_re - nf * power_im;
-            block.im += t * power_im + nf * power_re;
-            if ramped {
-                let ndf = order * df;
-                block.change_re += dt * power_re - ndf * power_im;
-                block.change_im += dt * power_im + ndf * power_re;
-            }
-            (power_re, power_im) = cmul(power_re, power_im, stride_re, stride_im);
-            order += lanes_f;
+    }
+}
+
+fn add_point_baseline(blocks: &mut [LoadBlock], rotor: C, held: (f64, f64), change: (f64, f64)) {
+    add_point::<Baseline>(blocks, rotor, held, change)
+}
+
+#[inline(always)]
+fn add_point<V: Vector>(
+    blocks: &mut [LoadBlock],
+    rotor: C,
+    (tangential, radial): (f64, f64),
+    (tangential_change, radial_change): (f64, f64),
+) {
+    let ramped = tangential_change != 0.0 || radial_change != 0.0;
+    let mut lanes = [C::new(1.0, 0.0); LANES];
+    for k in 1..LANES {
+        lanes[k] = lanes[k - 1] * rotor;
+    }
+    let (mut power_re, mut power_im) = (V::load(&Lane(lanes.map(|p| p.re))), V::load(&Lane(lanes.map(|p| p.im))));
+    let stride = lanes[LANES - 1] * rotor;
+    let (stride_re, stride_im) = (V::splat(stride.re), V::splat(stride.im));
+    let mut order = V::load(&Lane(std::array::from_fn(|k| k as f64)));
+    let lanes_f = V::splat(LANES as f64);
+    let (t, f) = (V::splat(tangential), V::splat(radial));
+    let (dt, df) = (V::splat(tangential_change), V::splat(radial_change));
+    for block in blocks {
+        // (F_t + i n f) rotor^n.
+        let nf = order * f;
+        let (re, im) = cmul_add((V::load(&block.re), V::load(&block.im)), power_re, power_im, t, nf);
+        (block.re, block.im) = (re.store(), im.store());
+        if ramped {
+            let ndf = order * df;
+            let acc = (V::load(&block.change_re), V::load(&block.change_im));
+            let (re, im) = cmul_add(acc, power_re, power_im, dt, ndf);
+            (block.change_re, block.change_im) = (re.store(), im.store());
         }
+        (power_re, power_im) = cmul(power_re, power_im, stride_re, stride_im);
+        order += lanes_f;
     }
 }
 
@@ -445,62 +694,136 @@ pub(crate) struct StepSums {
     pub finite: bool,
 }
 
-#[derive(Clone, Copy, Default)]
-struct Accumulators {
-    w: Lane,
-    v: Lane,
-    dw: Lane,
+#[derive(Clone, Copy)]
+struct Accumulators<V> {
+    w: V,
+    v: V,
+    dw: V,
 }
 
-impl Accumulators {
+impl<V: Vector> Accumulators<V> {
     #[inline(always)]
-    fn add<const DIAGONAL: bool>(&mut self, s: &StateBlock, o: &OutputBlock) {
-        if DIAGONAL {
-            self.w += o.w_y * (s.p_im + s.r_im);
-            self.v += s.p_re + s.r_re;
-        } else {
-            self.w += o.w_y * s.p_im;
-            self.v += s.p_re;
-        }
-        self.dw += (o.dw[0] * s.p_re + o.dw[1] * s.p_im) + (o.dw[2] * s.r_re + o.dw[3] * s.r_im);
+    fn zero() -> Self {
+        Self { w: V::splat(0.0), v: V::splat(0.0), dw: V::splat(0.0) }
     }
 
-    fn total(&self) -> (f64, f64, f64) {
-        let sum = |x: Lane| x.to_array().iter().sum();
-        (sum(self.w), sum(self.v), sum(self.dw))
+    #[inline(always)]
+    fn add<const DIAGONAL: bool>(&mut self, s: &Block<V>, o: &OutputBlock) {
+        let w_y = V::load(&o.w_y);
+        if DIAGONAL {
+            self.w = w_y.mul_add(s.p_im + s.r_im, self.w);
+            self.v += s.p_re + s.r_re;
+        } else {
+            let r_weight = V::load(&o.r_weight);
+            self.w = w_y.mul_add(r_weight.mul_add(s.r_im, s.p_im), self.w);
+            self.v += r_weight.mul_add(s.r_re, s.p_re);
+        }
+        let d = |k: usize| V::load(&o.dw[k]);
+        self.dw += d(3).mul_add(s.r_im, d(2).mul_add(s.r_re, d(1).mul_add(s.p_im, d(0) * s.p_re)));
     }
+
+    #[inline(always)]
+    fn total(&self) -> (f64, f64, f64) {
+        lane_sums(&[self.w.store(), self.v.store(), self.dw.store()])
+    }
+}
+
+/// The sums of the lanes, in lane order. Not inlined: where LLVM sees the accumulators end in a
+/// horizontal sum, its SLP vectorizer splits their 256-bit lanes into 128-bit and scalar pieces.
+#[inline(never)]
+fn lane_sums([w, v, dw]: &[Lane; 3]) -> (f64, f64, f64) {
+    let sum = |x: &Lane| x.0.iter().sum();
+    (sum(w), sum(v), sum(dw))
 }
 
 /// column * input added to a state block.
 #[inline(always)]
-fn add_input(s: &mut StateBlock, column: &InputColumn, input: f64) {
-    let input = f64x2::splat(input);
-    s.p_re += column[0] * input;
-    s.p_im += column[1] * input;
-    s.r_re += column[2] * input;
-    s.r_im += column[3] * input;
+fn add_input<V: Vector>(s: &mut Block<V>, column: &InputColumn, input: f64) {
+    let input = V::splat(input);
+    s.p_re = V::load(&column[0]).mul_add(input, s.p_re);
+    s.p_im = V::load(&column[1]).mul_add(input, s.p_im);
+    s.r_re = V::load(&column[2]).mul_add(input, s.r_re);
+    s.r_im = V::load(&column[3]).mul_add(input, s.r_im);
+}
+
+/// column * (load_re + i load_im) added to a state block: the column's (p, r) are complex.
+#[inline(always)]
+fn add_complex_input<V: Vector>(s: &mut Block<V>, column: &InputColumn, re: &Lane, im: &Lane) {
+    let c = |k: usize| V::load(&column[k]);
+    let (load_re, load_im) = (V::load(re), V::load(im));
+    (s.p_re, s.p_im) = cmul_add((s.p_re, s.p_im), c(0), c(1), load_re, load_im);
+    (s.r_re, s.r_im) = cmul_add((s.r_re, s.r_im), c(2), c(3), load_re, load_im);
 }
 
 /// One step of every mode from `state` into `next`, with the contact-point outputs of `next`.
 /// If `finite` is false, `next` holds a non-finite value and must not be used.
 pub(crate) fn advance(
+    kernel: KernelVariant,
     state: &ModalState,
     next: &mut ModalState,
-    (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
+    tables: (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
 ) -> StepSums {
+    match kernel {
+        KernelVariant::Baseline => advance_baseline(state, next, tables, loads),
+        KernelVariant::Wide => v3::advance_wide(state, next, tables, loads),
+    }
+}
+
+fn advance_baseline(
+    state: &ModalState,
+    next: &mut ModalState,
+    tables: (&StepTable, &OutputTable, &Basis),
+    loads: &StepLoads,
+) -> StepSums {
+    advance_any::<Baseline>(state, next, tables, loads)
+}
+
+#[inline(always)]
+fn advance_any<V: Vector>(
+    state: &ModalState,
+    next: &mut ModalState,
+    tables: (&StepTable, &OutputTable, &Basis),
+    loads: &StepLoads,
+) -> StepSums {
+    let none = ModalLoads::default();
     if loads.tangential_change != 0.0 || loads.radial_change != 0.0 || loads.hub_change != C::new(0.0, 0.0) {
-        advance_modes::<true>(state, next, (table, outputs, basis), loads)
+        advance_general::<V, true, false>(state, next, tables, loads, &none)
     } else {
-        advance_modes::<false>(state, next, (table, outputs, basis), loads)
+        advance_general::<V, false, false>(state, next, tables, loads, &none)
     }
 }
 
 /// [`advance`] with the modal loads of point loads away from the contact point added.
 pub(crate) fn advance_loaded(
+    kernel: KernelVariant,
     state: &ModalState,
     next: &mut ModalState,
-    (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
+    tables: (&StepTable, &OutputTable, &Basis),
+    loads: &StepLoads,
+    points: &ModalLoads,
+) -> StepSums {
+    match kernel {
+        KernelVariant::Baseline => advance_loaded_baseline(state, next, tables, loads, points),
+        KernelVariant::Wide => v3::advance_loaded_wide(state, next, tables, loads, points),
+    }
+}
+
+fn advance_loaded_baseline(
+    state: &ModalState,
+    next: &mut ModalState,
+    tables: (&StepTable, &OutputTable, &Basis),
+    loads: &StepLoads,
+    points: &ModalLoads,
+) -> StepSums {
+    advance_loaded_any::<Baseline>(state, next, tables, loads, points)
+}
+
+#[inline(always)]
+fn advance_loaded_any<V: Vector>(
+    state: &ModalState,
+    next: &mut ModalState,
+    tables: (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
     points: &ModalLoads,
 ) -> StepSums {
@@ -509,40 +832,30 @@ pub(crate) fn advance_loaded(
         || loads.radial_change != 0.0
         || loads.hub_change != C::new(0.0, 0.0);
     if ramped {
-        advance_general::<true, true>(state, next, (table, outputs, basis), loads, points)
+        advance_general::<V, true, true>(state, next, tables, loads, points)
     } else {
-        advance_general::<false, true>(state, next, (table, outputs, basis), loads, points)
+        advance_general::<V, false, true>(state, next, tables, loads, points)
     }
-}
-
-/// column * (load_re + i load_im) added to a state block: the column's (p, r) are complex.
-#[inline(always)]
-fn add_complex_input(s: &mut StateBlock, column: &InputColumn, load_re: Lane, load_im: Lane) {
-    s.p_re += column[0] * load_re - column[1] * load_im;
-    s.p_im += column[0] * load_im + column[1] * load_re;
-    s.r_re += column[2] * load_re - column[3] * load_im;
-    s.r_im += column[2] * load_im + column[3] * load_re;
 }
 
 /// One block's step (without the hub load), with the ramp terms compiled in or out.
 #[inline(always)]
-fn step_block<const DIAGONAL: bool, const RAMP: bool>(
+fn step_block<V: Vector, const DIAGONAL: bool, const RAMP: bool>(
     s: &StateBlock,
     step: &StepBlock,
     ramp: &RampBlock,
     loads: &StepLoads,
-) -> StateBlock {
-    let t = &step.transition;
+) -> Block<V> {
+    let t = |k: usize| V::load(&step.transition[k]);
+    let s = Block::<V>::load(s);
     let mut n = if DIAGONAL {
-        let (p_re, p_im) = cmul(t[0], t[1], s.p_re, s.p_im);
-        let (r_re, r_im) = cmul(t[2], t[3], s.r_re, s.r_im);
-        StateBlock { p_re, p_im, r_re, r_im }
+        let (p_re, p_im) = cmul(t(0), t(1), s.p_re, s.p_im);
+        let (r_re, r_im) = cmul(t(2), t(3), s.r_re, s.r_im);
+        Block { p_re, p_im, r_re, r_im }
     } else {
-        let (a_re, a_im) = cmul(t[0], t[1], s.p_re, s.p_im);
-        let (b_re, b_im) = cmul(t[2], t[3], s.r_re, s.r_im);
-        let (c_re, c_im) = cmul(t[4], t[5], s.p_re, s.p_im);
-        let (d_re, d_im) = cmul(t[6], t[7], s.r_re, s.r_im);
-        StateBlock { p_re: a_re + b_re, p_im: a_im + b_im, r_re: c_re + d_re, r_im: c_im + d_im }
+        let (p_re, p_im) = cmul_add(cmul(t(0), t(1), s.p_re, s.p_im), t(2), t(3), s.r_re, s.r_im);
+        let (r_re, r_im) = cmul_add(cmul(t(4), t(5), s.p_re, s.p_im), t(6), t(7), s.r_re, s.r_im);
+        Block { p_re, p_im, r_re, r_im }
     };
     add_input(&mut n, &step.tangential_hold, loads.tangential);
     add_input(&mut n, &step.radial_hold, loads.radial);
@@ -553,19 +866,9 @@ fn step_block<const DIAGONAL: bool, const RAMP: bool>(
     n
 }
 
-/// [`advance`], with the ramp terms compiled in or out.
-fn advance_modes<const RAMP: bool>(
-    state: &ModalState,
-    next: &mut ModalState,
-    tables: (&StepTable, &OutputTable, &Basis),
-    loads: &StepLoads,
-) -> StepSums {
-    advance_general::<RAMP, false>(state, next, tables, loads, &ModalLoads::default())
-}
-
 /// [`advance`], with the ramp terms and the point loads compiled in or out.
 #[inline(always)]
-fn advance_general<const RAMP: bool, const POINTS: bool>(
+fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
     state: &ModalState,
     next: &mut ModalState,
     (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
@@ -576,32 +879,32 @@ fn advance_general<const RAMP: bool, const POINTS: bool>(
     let (old, new) = (&state.blocks[..count], &mut next.blocks[..count]);
     let (steps, ramps, weights) = (&table.blocks[..count], &table.ramps[..count], &outputs.blocks[..count]);
     let diagonal = &basis.diagonal[..count];
-    let mut sums = Accumulators::default();
-    // Block 0: modes 0 and 1, held as (y, y'), with the hub load.
     let point_blocks = if POINTS { &points.blocks[..count] } else { &[] };
-    let with_points = |mut n: StateBlock, b: usize| {
+    let with_points = |mut n: Block<V>, b: usize| {
         if POINTS {
             let p = &point_blocks[b];
-            add_complex_input(&mut n, &steps[b].tangential_hold, p.re, p.im);
+            add_complex_input(&mut n, &steps[b].tangential_hold, &p.re, &p.im);
             if RAMP {
-                add_complex_input(&mut n, &ramps[b].tangential, p.change_re, p.change_im);
+                add_complex_input(&mut n, &ramps[b].tangential, &p.change_re, &p.change_im);
             }
         }
         n
     };
-    let mut first = with_points(step_block::<false, RAMP>(&old[0], &steps[0], &ramps[0], loads), 0);
+    let mut sums = Accumulators::<V>::zero();
+    // Block 0: modes 0 and 1 held as (y, y'), with the hub load.
+    let mut first = with_points(step_block::<V, false, RAMP>(&old[0], &steps[0], &ramps[0], loads), 0);
     add_hub_load(&mut first, table, loads, RAMP);
     sums.add::<false>(&first, &weights[0]);
-    new[0] = first;
+    new[0] = first.store();
     for b in 1..count {
         if diagonal[b] {
-            let n = with_points(step_block::<true, RAMP>(&old[b], &steps[b], &ramps[b], loads), b);
+            let n = with_points(step_block::<V, true, RAMP>(&old[b], &steps[b], &ramps[b], loads), b);
             sums.add::<true>(&n, &weights[b]);
-            new[b] = n;
+            new[b] = n.store();
         } else {
-            let n = with_points(step_block::<false, RAMP>(&old[b], &steps[b], &ramps[b], loads), b);
+            let n = with_points(step_block::<V, false, RAMP>(&old[b], &steps[b], &ramps[b], loads), b);
             sums.add::<false>(&n, &weights[b]);
-            new[b] = n;
+            new[b] = n.store();
         }
     }
     let (w, v, dw) = sums.total();
@@ -609,7 +912,8 @@ fn advance_general<const RAMP: bool, const POINTS: bool>(
 }
 
 /// The hub-acceleration load on mode n = 1 (lane 1 of block 0).
-fn add_hub_load(block: &mut StateBlock, table: &StepTable, loads: &StepLoads, ramp: bool) {
+#[inline(always)]
+fn add_hub_load<V: Vector>(block: &mut Block<V>, table: &StepTable, loads: &StepLoads, ramp: bool) {
     const { assert!(LANES >= 2) };
     let mut y = table.hub_hold[0] * loads.hub;
     let mut y_dot = table.hub_hold[1] * loads.hub;
@@ -617,7 +921,11 @@ fn add_hub_load(block: &mut StateBlock, table: &StepTable, loads: &StepLoads, ra
         y += table.hub_ramp[0] * loads.hub_change;
         y_dot += table.hub_ramp[1] * loads.hub_change;
     }
-    let lane_1 = |value: f64| f64x2::from([0.0, value]);
+    let lane_1 = |value: f64| {
+        let mut lane = Lane::splat(0.0);
+        lane.set(1, value);
+        V::load(&lane)
+    };
     block.p_re += lane_1(y.re);
     block.p_im += lane_1(y.im);
     block.r_re += lane_1(y_dot.re);
@@ -625,18 +933,31 @@ fn add_hub_load(block: &mut StateBlock, table: &StepTable, loads: &StepLoads, ra
 }
 
 /// The contact-point outputs (w, v, dw) of a state, summed as [`advance`] sums them.
-pub(crate) fn contact_sums(state: &ModalState, outputs: &OutputTable, basis: &Basis) -> (f64, f64, f64) {
-    let mut sums = Accumulators::default();
+pub(crate) fn contact_sums(
+    kernel: KernelVariant,
+    state: &ModalState,
+    outputs: &OutputTable,
+    basis: &Basis,
+) -> (f64, f64, f64) {
+    match kernel {
+        KernelVariant::Baseline => contact_sums_any::<Baseline>(state, outputs, basis),
+        KernelVariant::Wide => v3::contact_sums_wide(state, outputs, basis),
+    }
+}
+
+#[inline(always)]
+fn contact_sums_any<V: Vector>(state: &ModalState, outputs: &OutputTable, basis: &Basis) -> (f64, f64, f64) {
+    let mut sums = Accumulators::<V>::zero();
     for ((s, o), &diagonal) in state.blocks.iter().zip(&outputs.blocks).zip(&basis.diagonal) {
+        let s = Block::<V>::load(s);
         if diagonal {
-            sums.add::<true>(s, o);
+            sums.add::<true>(&s, o);
         } else {
-            sums.add::<false>(s, o);
+            sums.add::<false>(&s, o);
         }
     }
     sums.total()
 }
-
 /// -sum n Im(y_n rotor^n): the radial displacement where rotor = e^{i (phi0 - angle)}, by Horner's
 /// rule on the polynomial with coefficients n y_n.
 pub(crate) fn radial_displacement(state: &ModalState, basis: &Basis, rotor: C) -> f64 {
@@ -649,7 +970,21 @@ pub(crate) fn radial_displacement(state: &ModalState, basis: &Basis, rotor: C) -
 
 /// [`radial_displacement`] for up to [`PROFILE_CHUNK`] rotors at once: the Horner chains of the
 /// angles are interleaved, so that they do not wait on each other.
-pub(crate) fn radial_displacements(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
+pub(crate) fn radial_displacements(
+    kernel: KernelVariant,
+    state: &ModalState,
+    basis: &Basis,
+    rotors: &[C],
+    out: &mut [f64],
+) {
+    match kernel {
+        KernelVariant::Baseline => radial_displacements_any(state, basis, rotors, out),
+        KernelVariant::Wide => v3::radial_displacements_wide(state, basis, rotors, out),
+    }
+}
+
+#[inline(always)]
+fn radial_displacements_any(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
     for (rotors, out) in rotors.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
         let mut sums = [C::new(0.0, 0.0); PROFILE_CHUNK];
         for n in (1..state.len()).rev() {
@@ -675,12 +1010,21 @@ pub(crate) const DEFORMATION_CHUNK: usize = 4;
 /// [`radial_displacement`], to the bit), v = Re sum y_n rotor^n, dw = -Im sum n D_n rotor^n with
 /// D_n = dy_n/dt + i n Omega y_n the rate of mode n in the fixed frame.
 pub(crate) fn deformations(
+    kernel: KernelVariant,
     state: &ModalState,
     outputs: &OutputTable,
     basis: &Basis,
     rotors: &[C],
     out: &mut [[f64; 3]],
 ) {
+    match kernel {
+        KernelVariant::Baseline => deformations_any(state, outputs, basis, rotors, out),
+        KernelVariant::Wide => v3::deformations_wide(state, outputs, basis, rotors, out),
+    }
+}
+
+#[inline(always)]
+fn deformations_any(state: &ModalState, outputs: &OutputTable, basis: &Basis, rotors: &[C], out: &mut [[f64; 3]]) {
     let zero = C::new(0.0, 0.0);
     for (rotors, out) in rotors.chunks(DEFORMATION_CHUNK).zip(out.chunks_mut(DEFORMATION_CHUNK)) {
         let (mut w, mut v, mut dw) = ([zero; DEFORMATION_CHUNK], [zero; DEFORMATION_CHUNK], [zero; DEFORMATION_CHUNK]);
@@ -709,7 +1053,21 @@ pub(crate) fn deformations(
 /// ramp, tangential hold, tangential ramp]. A load at phi_j adds g_n e^{i n (phi_j - phi0)}
 /// (F_t + i n f) to y_n (g_n from [`unit_responses`]), and w at phi_i reads
 /// -Im sum n y_n e^{i n (phi0 - phi_i)}: the influence depends on phi_j - phi_i only.
-pub(crate) fn influences(table: &StepTable, basis: &Basis, modes: usize, rotors: &[C], out: &mut [[f64; 4]]) {
+pub(crate) fn influences(
+    kernel: KernelVariant,
+    (table, basis): (&StepTable, &Basis),
+    modes: usize,
+    rotors: &[C],
+    out: &mut [[f64; 4]],
+) {
+    match kernel {
+        KernelVariant::Baseline => influences_any(table, basis, modes, rotors, out),
+        KernelVariant::Wide => v3::influences_wide(table, basis, modes, rotors, out),
+    }
+}
+
+#[inline(always)]
+fn influences_any(table: &StepTable, basis: &Basis, modes: usize, rotors: &[C], out: &mut [[f64; 4]]) {
     let zero = C::new(0.0, 0.0);
     for (rotors, out) in rotors.chunks(DEFORMATION_CHUNK).zip(out.chunks_mut(DEFORMATION_CHUNK)) {
         let mut sums = [[zero; 4]; DEFORMATION_CHUNK];
@@ -735,17 +1093,26 @@ pub(crate) fn influences(table: &StepTable, basis: &Basis, modes: usize, rotors:
 /// [radial, tangential], as [`influences`] gives w, with the fixed-frame rate
 /// D_n = alpha_p p + alpha_r r of the held response (p, r) in place of its y.
 pub(crate) fn rate_influences(
+    kernel: KernelVariant,
     (table, outputs, _basis): (&StepTable, &OutputTable, &Basis),
     modes: usize,
     rotors: &[C],
     out: &mut [[f64; 2]],
 ) {
+    match kernel {
+        KernelVariant::Baseline => rate_influences_any(table, outputs, modes, rotors, out),
+        KernelVariant::Wide => v3::rate_influences_wide(table, outputs, modes, rotors, out),
+    }
+}
+
+#[inline(always)]
+fn rate_influences_any(table: &StepTable, outputs: &OutputTable, modes: usize, rotors: &[C], out: &mut [[f64; 2]]) {
     let zero = C::new(0.0, 0.0);
     for (rotors, out) in rotors.chunks(DEFORMATION_CHUNK).zip(out.chunks_mut(DEFORMATION_CHUNK)) {
         let mut sums = [[zero; 2]; DEFORMATION_CHUNK];
         for n in (1..modes).rev() {
             let (b, k) = (n / LANES, n % LANES);
-            let c = table.blocks[b].tangential_hold.map(|x| x.to_array()[k]);
+            let c = table.blocks[b].tangential_hold.map(|x| x.get(k));
             let (p, r) = (C::new(c[0], c[1]), C::new(c[2], c[3]));
             let [alpha_p, alpha_r] = outputs.rates[n];
             let rate = alpha_p * p + alpha_r * r;
@@ -765,9 +1132,10 @@ pub(crate) fn rate_influences(
 
 /// The y part of the held response per unit multiplier L of the tangential columns (see
 /// [`ModalLoads`]), mode n: (hold, ramp).
-pub(crate) fn unit_responses(table: &StepTable, basis: &Basis, n: usize) -> (C, C) {
+#[inline(always)]
+fn unit_responses(table: &StepTable, basis: &Basis, n: usize) -> (C, C) {
     let (b, k) = (n / LANES, n % LANES);
-    let lane = |column: &InputColumn| column.map(|x| x.to_array()[k]);
+    let lane = |column: &InputColumn| column.map(|x| x.get(k));
     let y_of = |c: [f64; 4]| {
         let (p, r) = (C::new(c[0], c[1]), C::new(c[2], c[3]));
         basis.mode(n).map_or(p, |_| p + r)
@@ -775,9 +1143,88 @@ pub(crate) fn unit_responses(table: &StepTable, basis: &Basis, n: usize) -> (C, 
     (y_of(lane(&table.blocks[b].tangential_hold)), y_of(lane(&table.ramps[b].tangential)))
 }
 
+/// The x86-64-v3 clones (AVX2 + FMA) of the kernels, each called only where
+/// [`KernelVariant::Wide`] was chosen. `multiversion` generates the clone and its dispatch: a
+/// check of the CPU's features (cached by std) and the call of the clone, which needs `unsafe`
+/// because the clone is a `#[target_feature]` function. That generated call is the crate's only
+/// `unsafe`.
+#[allow(unsafe_code, reason = "multiversion's generated dispatch to the target_feature clones")]
+mod v3 {
+    use super::*;
+    use multiversion::multiversion;
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn add_point_wide(blocks: &mut [LoadBlock], rotor: C, held: (f64, f64), change: (f64, f64)) {
+        add_point::<Fused>(blocks, rotor, held, change)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn advance_wide(
+        state: &ModalState,
+        next: &mut ModalState,
+        tables: (&StepTable, &OutputTable, &Basis),
+        loads: &StepLoads,
+    ) -> StepSums {
+        advance_any::<Fused>(state, next, tables, loads)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn advance_loaded_wide(
+        state: &ModalState,
+        next: &mut ModalState,
+        tables: (&StepTable, &OutputTable, &Basis),
+        loads: &StepLoads,
+        points: &ModalLoads,
+    ) -> StepSums {
+        advance_loaded_any::<Fused>(state, next, tables, loads, points)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn contact_sums_wide(state: &ModalState, outputs: &OutputTable, basis: &Basis) -> (f64, f64, f64) {
+        contact_sums_any::<Fused>(state, outputs, basis)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn radial_displacements_wide(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
+        radial_displacements_any(state, basis, rotors, out)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn deformations_wide(
+        state: &ModalState,
+        outputs: &OutputTable,
+        basis: &Basis,
+        rotors: &[C],
+        out: &mut [[f64; 3]],
+    ) {
+        deformations_any(state, outputs, basis, rotors, out)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn influences_wide(table: &StepTable, basis: &Basis, modes: usize, rotors: &[C], out: &mut [[f64; 4]]) {
+        influences_any(table, basis, modes, rotors, out)
+    }
+
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    pub(super) fn rate_influences_wide(
+        table: &StepTable,
+        outputs: &OutputTable,
+        modes: usize,
+        rotors: &[C],
+        out: &mut [[f64; 2]],
+    ) {
+        rate_influences_any(table, outputs, modes, rotors, out)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The variants this CPU runs.
+    fn variants() -> Vec<KernelVariant> {
+        [KernelVariant::Baseline, KernelVariant::Wide].into_iter().filter(|v| v.is_available()).collect()
+    }
 
     /// A table whose step copies the state, with zero inputs and unit output weights, held in
     /// a plain basis or (blocks after the first) in a made-up eigenbasis.
@@ -787,8 +1234,8 @@ mod tests {
         let mut table = StepTable::zeros(modes);
         let mut outputs = OutputTable::zeros(modes);
         for (b, block) in table.blocks.iter_mut().enumerate() {
-            block.transition[0] = f64x2::splat(1.0);
-            block.transition[if basis.diagonal[b] { 2 } else { 6 }] = f64x2::splat(1.0);
+            block.transition[0] = Lane::splat(1.0);
+            block.transition[if basis.diagonal[b] { 2 } else { 6 }] = Lane::splat(1.0);
         }
         for n in 0..modes {
             outputs.set(n, C::new(0.0, 0.0), C::new(1.0, 0.0), 0.0, &basis);
@@ -810,7 +1257,7 @@ mod tests {
 
     #[test]
     fn non_finite_values_are_caught_in_every_component() {
-        for eigen in [false, true] {
+        for (kernel, eigen) in variants().into_iter().flat_map(|k| [(k, false), (k, true)]) {
             for modes in [1, 2, 3, 7, 31] {
                 let (table, outputs, basis) = identity(modes, eigen);
                 for bad in 0..modes {
@@ -821,7 +1268,8 @@ mod tests {
                             parts[component] = value;
                             state.set_held(bad, C::new(parts[0], parts[1]), C::new(parts[2], parts[3]));
                             let mut next = ModalState::zeros(modes);
-                            let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+                            let sums =
+                                advance(kernel, &state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
                             assert!(!sums.finite, "modes {modes}, mode {bad}, component {component}: {value}");
                         }
                     }
@@ -831,7 +1279,7 @@ mod tests {
                     state.set_held(n, C::new(1e300, -1e300), C::new(-1e300, 1e300));
                 }
                 let mut next = ModalState::zeros(modes);
-                let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+                let sums = advance(kernel, &state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
                 // Large but finite lanes whose weighted sums cancel are accepted.
                 if !eigen {
                     assert!(sums.finite);
@@ -844,7 +1292,7 @@ mod tests {
     #[test]
     fn step_sums_equal_the_sums_of_the_new_state() {
         // The fused sums and contact_sums add in the same order: equal to the bit.
-        for eigen in [false, true] {
+        for (kernel, eigen) in variants().into_iter().flat_map(|k| [(k, false), (k, true)]) {
             let modes = 31;
             let (table, mut outputs, basis) = identity(modes, eigen);
             let mut state = ModalState::zeros(modes);
@@ -854,8 +1302,8 @@ mod tests {
                 outputs.set(n, C::new(-x, 0.5), C::new(1.0, 0.1 * x), 200.0, &basis);
             }
             let mut next = ModalState::zeros(modes);
-            let sums = advance(&state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
-            assert_eq!((sums.w, sums.v, sums.dw), contact_sums(&next, &outputs, &basis));
+            let sums = advance(kernel, &state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
+            assert_eq!((sums.w, sums.v, sums.dw), contact_sums(kernel, &next, &outputs, &basis));
             // Against the sums of (y, y') directly (rounding of the basis change, ~1e-13 of 30).
             let direct_w: f64 = (0..modes).map(|n| -(n as f64) * state.y(n, &basis).im).sum();
             let direct_dw: f64 = (0..modes)
@@ -889,10 +1337,38 @@ mod tests {
         // The interleaved chains do the same arithmetic per angle: equal to the bit, for a count
         // of angles that is not a multiple of the chunk.
         let rotors: Vec<C> = (0..19).map(|k| C::from_polar(1.0, 0.1 + 0.3 * k as f64)).collect();
-        let mut batch = vec![0.0; rotors.len()];
-        radial_displacements(&state, &basis, &rotors, &mut batch);
-        for (w, rotor) in batch.iter().zip(&rotors) {
-            assert_eq!(*w, radial_displacement(&state, &basis, *rotor));
+        for kernel in variants() {
+            let mut batch = vec![0.0; rotors.len()];
+            radial_displacements(kernel, &state, &basis, &rotors, &mut batch);
+            for (w, rotor) in batch.iter().zip(&rotors) {
+                assert_eq!(*w, radial_displacement(&state, &basis, *rotor));
+            }
         }
+    }
+}
+
+#[cfg(test)]
+mod selection_tests {
+    use super::*;
+
+    #[test]
+    fn the_variable_selects_the_variant() {
+        use KernelVariant::{Baseline, Wide};
+        for (setting, wide, variant) in [
+            (None, true, Wide),
+            (None, false, Baseline),
+            (Some("auto"), true, Wide),
+            (Some("wide"), false, Baseline),
+            (Some("Baseline"), true, Baseline),
+            (Some(" baseline "), true, Baseline),
+        ] {
+            assert_eq!(select(setting, wide).variant, variant, "{setting:?} {wide}");
+        }
+        let unknown = select(Some("avx512"), true);
+        assert_eq!(unknown.variant, Baseline);
+        assert_eq!(
+            unknown.reason,
+            "REF_TIRE_KERNEL = 'avx512' is none of baseline, wide, auto: the baseline kernel is used"
+        );
     }
 }

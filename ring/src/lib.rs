@@ -8,6 +8,10 @@
 //! - [`propagator`]: exact per-step propagators, perturbation (Eq. 32) and exact.
 //! - [`tire`]: the stepped model and its outputs.
 //! - [`frame`]: the one mapping between ISO 8855 and the paper's frame.
+//!
+//! No `unsafe` but the generated dispatch of the kernel's x86-64-v3 clones (`multiversion`).
+
+#![deny(unsafe_code)]
 
 pub mod frame;
 pub mod identify;
@@ -21,6 +25,7 @@ pub mod spec;
 pub mod tire;
 
 pub use frame::{AxleLoad, Input, Inputs, StepInputs};
+pub use kernel::{KERNEL_VARIABLE, KernelSelection, KernelVariant, kernel_selection, kernel_variant};
 pub use params::{Damping, MAX_MODES, ParameterError, TireParameters};
 pub use propagator::PropagatorKind;
 pub use spec::{Access, PARAMETERS, Parameter, ParameterSpec, Range};

@@ -2,9 +2,9 @@
 
 use super::frame::{self, AxleLoad, Input, Inputs, StepInputs};
 use super::kernel::{
-    Basis, DEFORMATION_CHUNK, Eigenbasis, ModalLoads, ModalState, OutputTable, PROFILE_CHUNK, StepLoads, StepTable,
-    advance, advance_loaded, contact_sums, deformations, influences, radial_displacement, radial_displacements,
-    rate_influences, state_in_eigencoordinates,
+    Basis, DEFORMATION_CHUNK, Eigenbasis, KernelVariant, ModalLoads, ModalState, OutputTable, PROFILE_CHUNK, StepLoads,
+    StepTable, advance, advance_loaded, contact_sums, deformations, influences, kernel_variant, radial_displacement,
+    radial_displacements, rate_influences, state_in_eigencoordinates,
 };
 use super::modal::{critical_speed, modal_coefficients};
 use super::params::{ParameterError, TireParameters};
@@ -196,6 +196,8 @@ pub enum TireError {
     },
     /// A dynamic state that does not fit this model.
     InvalidState(&'static str),
+    /// A kernel variant this CPU cannot run.
+    KernelUnavailable(KernelVariant),
     /// An output of the stepped state would not be finite (an extreme parameter or input).
     OutputOverflow {
         time: f64,
@@ -227,6 +229,7 @@ impl fmt::Display for TireError {
                 )
             }
             TireError::InvalidState(why) => write!(f, "invalid state: {why}"),
+            TireError::KernelUnavailable(v) => write!(f, "the {v:?} kernel needs AVX2 and FMA, which this CPU lacks"),
             TireError::OutputOverflow { time, output, value } => write!(
                 f,
                 "at t = {time} s the step would make {output} = {value}, too large to represent (an extreme parameter or input, or a response that grows without bound above the critical speed with damping); the state was not updated"
@@ -285,6 +288,8 @@ pub struct RingTire {
     point_loads: Vec<PointLoad>,
     point_rotors: Vec<C>,
     point_modal_loads: ModalLoads,
+    /// The compiled kernel variant the steps use.
+    kernel: KernelVariant,
     hub_stiffness: f64,
     hub_damping: f64,
     torsional_stiffness: f64,
@@ -298,6 +303,7 @@ fn eigenvector_numbers([nu1, nu2]: [C; 2]) -> [f64; 4] {
 
 /// (w, v, dw) of `state` at `angles` (see [`RingTire::deformation_at`]), phi0 the contact angle.
 fn deformations_of(
+    kernel: KernelVariant,
     state: &ModalState,
     outputs: &OutputTable,
     basis: &Basis,
@@ -312,7 +318,7 @@ fn deformations_of(
         for (rotor, angle) in rotors.iter_mut().zip(angles) {
             *rotor = C::from_polar(1.0, phi0 - angle);
         }
-        deformations(state, outputs, basis, &rotors[..count], &mut values[..count]);
+        deformations(kernel, state, outputs, basis, &rotors[..count], &mut values[..count]);
         for (out, [w, v, dw]) in out.iter_mut().zip(values) {
             *out = ContactDeformation { w, v, dw };
         }
@@ -373,6 +379,7 @@ impl RingTire {
             point_loads: Vec::new(),
             point_rotors: Vec::new(),
             point_modal_loads: ModalLoads::zeros(count),
+            kernel: kernel_variant(),
             hub_stiffness: params.radial_stiffness + params.tangential_stiffness,
             hub_damping: super::modal::modal_damping(&params, 1),
             torsional_stiffness: params.tangential_stiffness,
@@ -554,7 +561,7 @@ impl RingTire {
         out: &mut [ContactDeformation],
     ) -> Result<(), TireError> {
         self.advance_next(self.time, h)?;
-        deformations_of(&self.next, &self.output_weights, &self.basis, self.contact_angle(), angles, out);
+        deformations_of(self.kernel, &self.next, &self.output_weights, &self.basis, self.contact_angle(), angles, out);
         Ok(())
     }
 
@@ -592,7 +599,7 @@ impl RingTire {
         };
         let tables = (&self.steps, &self.output_weights, &self.basis);
         let sums = match at_contact {
-            None => advance(&self.state, &mut self.next, tables, &loads),
+            None => advance(self.kernel, &self.state, &mut self.next, tables, &loads),
             Some((pair, away)) => {
                 let loads = StepLoads {
                     tangential: loads.tangential + pair[0],
@@ -602,8 +609,11 @@ impl RingTire {
                     ..loads
                 };
                 match away {
-                    false => advance(&self.state, &mut self.next, tables, &loads),
-                    true => advance_loaded(&self.state, &mut self.next, tables, &loads, &self.point_modal_loads),
+                    false => advance(self.kernel, &self.state, &mut self.next, tables, &loads),
+                    true => {
+                        let points = &self.point_modal_loads;
+                        advance_loaded(self.kernel, &self.state, &mut self.next, tables, &loads, points)
+                    }
                 }
             }
         };
@@ -689,7 +699,7 @@ impl RingTire {
                 self.point_modal_loads.clear();
                 away = true;
             }
-            self.point_modal_loads.add_point(rotor, (load.fx, load.fz), (dfx, dfz));
+            self.point_modal_loads.add_point(self.kernel, rotor, (load.fx, load.fz), (dfx, dfz));
         }
         Ok((pair, away))
     }
@@ -721,9 +731,15 @@ impl RingTire {
                 for (rotor, angle_j) in rotors.iter_mut().zip(chunk) {
                     *rotor = C::from_polar(1.0, angle_j - angles[i]);
                 }
-                influences(&self.steps, &self.basis, modes, &rotors[..chunk.len()], &mut values[..chunk.len()]);
+                influences(
+                    self.kernel,
+                    (&self.steps, &self.basis),
+                    modes,
+                    &rotors[..chunk.len()],
+                    &mut values[..chunk.len()],
+                );
                 let tables = (&self.steps, &self.output_weights, &self.basis);
-                rate_influences(tables, modes, &rotors[..chunk.len()], &mut rates[..chunk.len()]);
+                rate_influences(self.kernel, tables, modes, &rotors[..chunk.len()], &mut rates[..chunk.len()]);
                 for ((j, v), r) in (start..).zip(&values[..chunk.len()]).zip(&rates) {
                     out.radial_hold[i * k + j] = v[0];
                     out.radial_ramp[i * k + j] = v[1];
@@ -800,7 +816,7 @@ impl RingTire {
 
     /// Recomputes the outputs of the state, with the models of its ring speed.
     fn refresh_outputs(&mut self) {
-        let (w, v, dw) = contact_sums(&self.state, &self.output_weights, &self.basis);
+        let (w, v, dw) = contact_sums(self.kernel, &self.state, &self.output_weights, &self.basis);
         self.contact = ContactDeformation { w, v, dw };
         self.axle = self.axle_load_of(&self.state);
     }
@@ -819,7 +835,7 @@ impl RingTire {
             for (rotor, angle) in rotors.iter_mut().zip(angles) {
                 *rotor = C::from_polar(1.0, self.contact_angle() - angle);
             }
-            radial_displacements(&self.state, &self.basis, &rotors[..angles.len().min(out.len())], out);
+            radial_displacements(self.kernel, &self.state, &self.basis, &rotors[..angles.len().min(out.len())], out);
         }
     }
 
@@ -829,7 +845,24 @@ impl RingTire {
     /// displacement state as for [`Self::contact_deformation`]). w equals
     /// [`Self::radial_displacement_at`] to the bit. Costs 3 N complex multiply-adds per angle.
     pub fn deformation_at(&self, angles: &[f64], out: &mut [ContactDeformation]) {
-        deformations_of(&self.state, &self.output_weights, &self.basis, self.contact_angle(), angles, out);
+        deformations_of(self.kernel, &self.state, &self.output_weights, &self.basis, self.contact_angle(), angles, out);
+    }
+
+    /// The compiled kernel variant this tire's steps use; a new tire takes the process's
+    /// ([`crate::kernel_variant`]).
+    pub fn kernel_variant(&self) -> KernelVariant {
+        self.kernel
+    }
+
+    /// Makes this tire's steps use `kernel` (for tests that compare the variants in one process).
+    /// Refused, leaving it unchanged, if the CPU cannot run it. The variants hold the state alike
+    /// and differ only by rounding, so a tire may switch between steps.
+    pub fn set_kernel_variant(&mut self, kernel: KernelVariant) -> Result<(), TireError> {
+        if !kernel.is_available() {
+            return Err(TireError::KernelUnavailable(kernel));
+        }
+        self.kernel = kernel;
+        Ok(())
     }
 
     /// The modal states n = 0..=N in the rotating frame.
@@ -1004,8 +1037,8 @@ mod tests {
         // The same run held in eigencoordinates and as (y, y'): every output agrees to 1e-12
         // relative (each basis change costs at most about a digit; the runs differ only by
         // rounding). The default tire holds every mode beyond n = 1 in eigencoordinates; near
-        // critical damping (zeta = 0.999, full-damping propagator, 5 rad/s) only the modes whose roots the
-        // ring speed separates are (12 of 29), the others stay (y, y') in the same step.
+        // critical damping (zeta = 0.999, full-damping propagator, 5 rad/s) only the blocks of modes
+        // whose eigenvectors are well apart are, the others stay (y, y') in the same step.
         let near_critical = TireParameters { damping: super::super::Damping::ModalRatio(0.999), ..Default::default() };
         let cases = [
             (TireParameters::default(), PropagatorKind::Perturbation, 150.0),
