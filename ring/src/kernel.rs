@@ -757,6 +757,7 @@ fn add_complex_input<V: Vector>(s: &mut Block<V>, column: &InputColumn, re: &Lan
 
 /// One step of every mode from `state` into `next`, with the contact-point outputs of `next`.
 /// If `finite` is false, `next` holds a non-finite value and must not be used.
+#[inline]
 pub(crate) fn advance(
     kernel: KernelVariant,
     state: &ModalState,
@@ -1144,21 +1145,21 @@ fn unit_responses(table: &StepTable, basis: &Basis, n: usize) -> (C, C) {
 }
 
 /// The x86-64-v3 clones (AVX2 + FMA) of the kernels, each called only where
-/// [`KernelVariant::Wide`] was chosen. `multiversion` generates the clone and its dispatch: a
-/// check of the CPU's features (cached by std) and the call of the clone, which needs `unsafe`
-/// because the clone is a `#[target_feature]` function. That generated call is the crate's only
-/// `unsafe`.
+/// [`KernelVariant::Wide`] was chosen. `multiversion` generates the clone and its dispatch: on
+/// the first call a check of the CPU's features, then a call through the cached function pointer
+/// (`dispatcher = "indirect"`), which needs `unsafe` because the clone is a `#[target_feature]`
+/// function. That generated call is the crate's only `unsafe`.
 #[allow(unsafe_code, reason = "multiversion's generated dispatch to the target_feature clones")]
 mod v3 {
     use super::*;
     use multiversion::multiversion;
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn add_point_wide(blocks: &mut [LoadBlock], rotor: C, held: (f64, f64), change: (f64, f64)) {
         add_point::<Fused>(blocks, rotor, held, change)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn advance_wide(
         state: &ModalState,
         next: &mut ModalState,
@@ -1168,7 +1169,7 @@ mod v3 {
         advance_any::<Fused>(state, next, tables, loads)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn advance_loaded_wide(
         state: &ModalState,
         next: &mut ModalState,
@@ -1179,17 +1180,17 @@ mod v3 {
         advance_loaded_any::<Fused>(state, next, tables, loads, points)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn contact_sums_wide(state: &ModalState, outputs: &OutputTable, basis: &Basis) -> (f64, f64, f64) {
         contact_sums_any::<Fused>(state, outputs, basis)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn radial_displacements_wide(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
         radial_displacements_any(state, basis, rotors, out)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn deformations_wide(
         state: &ModalState,
         outputs: &OutputTable,
@@ -1200,12 +1201,12 @@ mod v3 {
         deformations_any(state, outputs, basis, rotors, out)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn influences_wide(table: &StepTable, basis: &Basis, modes: usize, rotors: &[C], out: &mut [[f64; 4]]) {
         influences_any(table, basis, modes, rotors, out)
     }
 
-    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "direct")]
+    #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn rate_influences_wide(
         table: &StepTable,
         outputs: &OutputTable,

@@ -503,7 +503,19 @@ impl RingTire {
 
     /// Builds (or reuses) the propagators for a step h at ring speed `omega_paper`. Stepping
     /// calls this itself; call it ahead to keep the rebuild out of a timed loop.
+    #[inline]
     pub fn prepare_step(&mut self, h: f64, omega_paper: f64) {
+        // The common case, inlined into the step: the cached models and step table fit.
+        let models_fit = self.models_omega.to_bits() == omega_paper.to_bits();
+        if models_fit && self.steps_key.is_some_and(|(kh, _)| kh.to_bits() == h.to_bits()) {
+            return;
+        }
+        self.rebuild_for_step(h, omega_paper);
+    }
+
+    /// [`Self::prepare_step`] where the models or the step table must be rebuilt.
+    #[inline(never)]
+    fn rebuild_for_step(&mut self, h: f64, omega_paper: f64) {
         if self.models_omega.to_bits() != omega_paper.to_bits() {
             self.rebuild_models(omega_paper);
         }

@@ -306,17 +306,21 @@ impl FmuModel for TireModel {
 
     fn instantiate(guid: &str, resource_location: Option<&str>, log: &Logger) -> Result<Self, String> {
         let defaults = resources::defaults_for(Some(guid), resource_location)?;
+        // Which compiled step kernel the process runs (REF_TIRE_KERNEL, docs/performance.md).
+        let selection = ref_ring::kernel_selection();
+        let kernel = format!("the {:?} step kernel ({})", selection.variant, selection.reason);
         match &defaults.source {
             None => log.log(
                 OK,
                 &format!(
-                    "instantiated (resourceLocation = {}; no resources are needed)",
+                    "instantiated (resourceLocation = {}; no resources are needed); {kernel}",
                     resource_location.unwrap_or("none")
                 ),
             ),
-            Some((path, tire)) => {
-                log.log(OK, &format!("instantiated with the parameters of the tire \"{tire}\" from {}", path.display()))
-            }
+            Some((path, tire)) => log.log(
+                OK,
+                &format!("instantiated with the parameters of the tire \"{tire}\" from {}; {kernel}", path.display()),
+            ),
         }
         Ok(Self::with_parameters(defaults.parameters))
     }
