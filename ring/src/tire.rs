@@ -337,6 +337,14 @@ struct Advanced {
     axle: AxleLoad,
 }
 
+/// The error of an axle load that is not finite, naming the first such output.
+#[cold]
+fn axle_overflow(time: f64, axle: AxleLoad) -> TireError {
+    let forces = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
+    let (output, value) = forces.into_iter().find(|(_, v)| !v.is_finite()).unwrap_or(("axle.Fx", axle.fx));
+    TireError::OutputOverflow { time, output, value }
+}
+
 /// theta mod 2 pi in [0, 2 pi): rem_euclid alone can round a tiny negative angle up to 2 pi.
 fn wrap_angle(theta: f64) -> f64 {
     // The common case, without the division (rem_euclid is the identity there).
@@ -633,10 +641,10 @@ impl RingTire {
             // The contact sums are finite; the axle load is checked here.
             let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
             let axle = self.axle_load_of(&self.next);
-            let forces = [("axle.Fx", axle.fx), ("axle.Fz", axle.fz), ("axle.My", axle.my)];
-            match forces.into_iter().find(|(_, v)| !v.is_finite()) {
-                Some((output, value)) => Err(TireError::OutputOverflow { time, output, value }),
-                None => Ok((contact, axle)),
+            if axle.fx.is_finite() && axle.fz.is_finite() && axle.my.is_finite() {
+                Ok((contact, axle))
+            } else {
+                Err(axle_overflow(time, axle))
             }
         } else {
             Err(TireError::Diverged { time })
