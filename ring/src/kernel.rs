@@ -28,9 +28,9 @@
 //!
 //! Two compiled variants of the kernel exist ([`KernelVariant`]): the baseline x86-64 (SSE2,
 //! `wide::f64x4` as two SSE2 halves) and x86-64-v3 (AVX2 with FMA: 256-bit lanes and fused
-//! multiply-adds), chosen once per process from the CPU (`multiversion` does the dispatch). They
-//! do the same operations in the same order and differ only by the rounding of the fused
-//! multiply-adds.
+//! multiply-adds), chosen once per process from the CPU and [`KERNEL_VARIABLE`] (`multiversion`
+//! does the dispatch, [`mod@v3`]). They do the same operations in the same order and differ only
+//! by the rounding of the fused multiply-adds (docs/performance.md, "Kernel variants").
 
 use num_complex::Complex64;
 use std::ops::{Add, AddAssign, Mul, Sub};
