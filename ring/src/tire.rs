@@ -586,7 +586,8 @@ impl RingTire {
     }
 
     /// Computes the step into `next` and its outputs, without taking it; on error the tire is
-    /// as it was.
+    /// as it was. Inlined into the step, so that its result is not passed through memory.
+    #[inline(always)]
     fn advance_next(&mut self, time: f64, h: f64) -> Result<Advanced, TireError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(TireError::InvalidStep(h));
