@@ -101,7 +101,18 @@ pub struct PointGeometry {
 /// like the ring), or a vertical face of the road (a sharp edge) if that is nearer, whose normal
 /// is horizontal.
 pub fn point_geometry(road: &impl Surface, hub: &HubMotion, omega: f64, radius: f64, angle: f64) -> PointGeometry {
-    let (sin, cos) = angle.sin_cos();
+    point_geometry_in_direction(road, hub, omega, radius, angle.sin_cos())
+}
+
+/// [`point_geometry`] with the point's angle given as its (sin, cos), for fixed points whose
+/// sines are computed once.
+pub fn point_geometry_in_direction(
+    road: &impl Surface,
+    hub: &HubMotion,
+    omega: f64,
+    radius: f64,
+    (sin, cos): (f64, f64),
+) -> PointGeometry {
     let (x, z) = (hub.x + radius * sin, hub.z - radius * cos);
     let height = road.height(x);
     let slope = road.slope(x);

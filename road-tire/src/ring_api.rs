@@ -69,9 +69,15 @@ impl PatchRing for RingPatch {
     }
 
     fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String> {
+        // A point without load adds nothing to the ring's modal loads: it is left out.
         self.loads.clear();
-        self.loads
-            .extend(angles.iter().zip(radial.iter().zip(tangential)).map(|(&a, (&r, &t))| PointLoad::held(a, r, t)));
+        self.loads.extend(
+            angles
+                .iter()
+                .zip(radial.iter().zip(tangential))
+                .filter(|(_, (r, t))| **r != 0.0 || **t != 0.0)
+                .map(|(&a, (&r, &t))| PointLoad::held(a, r, t)),
+        );
         self.ring.set_point_loads(&self.loads).map_err(|e| e.to_string())?;
         self.ring.step(h).map_err(|e| e.to_string())
     }

@@ -18,7 +18,15 @@ pub struct Workspace {
     active: Vec<bool>,
     next_active: Vec<bool>,
     index: Vec<usize>,
+    /// The LU factors of the last factored matrix: U in the upper triangle, and per column the
+    /// pivot row and the elimination factors of the rows below, in the order they were applied.
     lu: Vec<f64>,
+    pivots: Vec<usize>,
+    factors: Vec<f64>,
+    /// The active set and the matrix I - M_SS that `lu` factors: a solve with both unchanged
+    /// (a substep like the last) reuses the factors.
+    factored_index: Vec<usize>,
+    factored_matrix: Vec<f64>,
     rhs: Vec<f64>,
 }
 
@@ -39,6 +47,10 @@ impl Workspace {
             next_active: vec![false; k],
             index: Vec::with_capacity(k),
             lu: vec![0.0; k * k],
+            pivots: vec![0; k],
+            factors: vec![0.0; k * k],
+            factored_index: Vec::with_capacity(k),
+            factored_matrix: vec![0.0; k * k],
             rhs: vec![0.0; k],
         }
     }
@@ -73,7 +85,9 @@ pub fn solve(b: &[f64], m: &[f64], d: &[f64], dm: &[f64], work: &mut Workspace, 
         for j in 0..k {
             let row = j * k;
             let (mut force, mut depth) = (b[j], d[j]);
-            for (i, &ui) in u.iter().enumerate() {
+            // u is zero off the active set.
+            for &i in &work.index {
+                let ui = u[i];
                 if ui != 0.0 {
                     force += m[row + i] * ui;
                     depth += dm[row + i] * ui;
@@ -95,7 +109,8 @@ pub fn solve(b: &[f64], m: &[f64], d: &[f64], dm: &[f64], work: &mut Workspace, 
     report
 }
 
-/// u_S = (I - M_SS)^-1 b_S on the active set, u = 0 elsewhere (LU with partial pivoting).
+/// u_S = (I - M_SS)^-1 b_S on the active set, u = 0 elsewhere (LU with partial pivoting). The
+/// factors of the last call are reused when the active set and M_SS are those it factored.
 fn solve_active(b: &[f64], m: &[f64], work: &mut Workspace, u: &mut [f64]) {
     let k = b.len();
     work.index.clear();
@@ -105,31 +120,37 @@ fn solve_active(b: &[f64], m: &[f64], work: &mut Workspace, u: &mut [f64]) {
     if s == 0 {
         return;
     }
-    let (a, x) = (&mut work.lu[..s * s], &mut work.rhs[..s]);
-    for (r, &jr) in work.index.iter().enumerate() {
-        for (c, &jc) in work.index.iter().enumerate() {
-            a[r * s + c] = if r == c { 1.0 } else { 0.0 } - m[jr * k + jc];
+    let entry = |r: usize, c: usize, jr: usize, jc: usize| if r == c { 1.0 } else { 0.0 } - m[jr * k + jc];
+    let index = &work.index;
+    let same = work.factored_index == *index && {
+        let matrix = &work.factored_matrix[..s * s];
+        index.iter().enumerate().all(|(r, &jr)| {
+            index.iter().enumerate().all(|(c, &jc)| entry(r, c, jr, jc).to_bits() == matrix[r * s + c].to_bits())
+        })
+    };
+    if !same {
+        let matrix = &mut work.factored_matrix[..s * s];
+        for (r, &jr) in index.iter().enumerate() {
+            for (c, &jc) in index.iter().enumerate() {
+                matrix[r * s + c] = entry(r, c, jr, jc);
+            }
         }
+        work.lu[..s * s].copy_from_slice(matrix);
+        factor(&mut work.lu[..s * s], &mut work.pivots[..s], &mut work.factors[..s * s], s);
+        work.factored_index.clone_from(&work.index);
+    }
+    let (a, x) = (&work.lu[..s * s], &mut work.rhs[..s]);
+    for (r, &jr) in work.index.iter().enumerate() {
         x[r] = b[jr];
     }
+    // The row swaps and eliminations of the factorization, in its order, on the right-hand side.
     for col in 0..s {
-        let pivot = (col..s).max_by(|&p, &q| a[p * s + col].abs().total_cmp(&a[q * s + col].abs())).unwrap_or(col);
-        if pivot != col {
-            for c in 0..s {
-                a.swap(col * s + c, pivot * s + c);
-            }
-            x.swap(col, pivot);
-        }
-        let diagonal = a[col * s + col];
-        if diagonal == 0.0 {
-            continue;
+        if work.pivots[col] != col {
+            x.swap(col, work.pivots[col]);
         }
         for r in col + 1..s {
-            let factor = a[r * s + col] / diagonal;
+            let factor = work.factors[col * s + r];
             if factor != 0.0 {
-                for c in col..s {
-                    a[r * s + c] -= factor * a[col * s + c];
-                }
                 x[r] -= factor * x[col];
             }
         }
@@ -144,6 +165,31 @@ fn solve_active(b: &[f64], m: &[f64], work: &mut Workspace, u: &mut [f64]) {
     }
     for (r, &j) in work.index.iter().enumerate() {
         u[j] = x[r];
+    }
+}
+
+/// Gaussian elimination with partial pivoting of the s x s `a` in place (U left in its upper
+/// triangle), recording per column the pivot row and the factors of the rows below (zero where
+/// the column has nothing to eliminate).
+fn factor(a: &mut [f64], pivots: &mut [usize], factors: &mut [f64], s: usize) {
+    for col in 0..s {
+        let pivot = (col..s).max_by(|&p, &q| a[p * s + col].abs().total_cmp(&a[q * s + col].abs())).unwrap_or(col);
+        pivots[col] = pivot;
+        if pivot != col {
+            for c in 0..s {
+                a.swap(col * s + c, pivot * s + c);
+            }
+        }
+        let diagonal = a[col * s + col];
+        for r in col + 1..s {
+            let factor = if diagonal == 0.0 { 0.0 } else { a[r * s + col] / diagonal };
+            factors[col * s + r] = factor;
+            if factor != 0.0 {
+                for c in col..s {
+                    a[r * s + c] -= factor * a[col * s + c];
+                }
+            }
+        }
     }
 }
 

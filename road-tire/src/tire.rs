@@ -1,7 +1,7 @@
 //! The tire on a road: the ring, the tread contact patch and the hub's path over a
 //! communication step (docs/road.md).
 
-use crate::geometry::{HubMotion, PointGeometry, Surface, point_geometry};
+use crate::geometry::{HubMotion, PointGeometry, Surface, point_geometry_in_direction};
 use crate::params::{ContactParameterError, ContactParameters};
 use crate::solve::{self, SolveReport, Workspace};
 use std::fmt;
@@ -139,6 +139,8 @@ struct Buffers {
     /// The bits of each point's (radial, tangential) projection the K x K maps were built for;
     /// `None` when they must be rebuilt (new influence).
     maps_of: Option<Vec<(u64, u64)>>,
+    /// The points whose projection changed since the maps were built.
+    changed: Vec<usize>,
 }
 
 impl Buffers {
@@ -159,6 +161,7 @@ impl Buffers {
             radial: v.clone(),
             tangential: v,
             maps_of: None,
+            changed: Vec::with_capacity(k),
         }
     }
 }
@@ -170,6 +173,8 @@ pub struct RoadTire<R, S> {
     road: S,
     params: ContactParameters,
     angles: Vec<f64>,
+    /// (sin, cos) of each angle.
+    directions: Vec<(f64, f64)>,
     /// Tributary arc length of each point [m] (trapezoidal: half at the ends).
     arc_lengths: Vec<f64>,
     hub: HubMotion,
@@ -193,6 +198,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             ring,
             road,
             params,
+            directions: angles.iter().map(|a| a.sin_cos()).collect(),
             angles,
             arc_lengths,
             hub: HubMotion::default(),
@@ -350,8 +356,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         let b = &mut self.buffers;
         self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
         let (k, r, omega) = (self.params.points, self.ring.radius(), self.omega);
-        for (g, &angle) in b.geometry.iter_mut().zip(&self.angles) {
-            *g = point_geometry(&self.road, hub, omega, r, angle);
+        for (g, &direction) in b.geometry.iter_mut().zip(&self.directions) {
+            *g = point_geometry_in_direction(&self.road, hub, omega, r, direction);
         }
         // dw/dphi by differences between neighbouring points (one-sided at the ends).
         let spacing = self.params.spacing();
@@ -360,39 +366,48 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             (values[hi * stride + j] - values[lo * stride + j]) / ((hi - lo) as f64 * spacing)
         };
         let (stiffness, damping) = (self.params.tread_stiffness, self.params.tread_damping);
-        // The K x K maps depend on the influence and on the points' projections only: where the
-        // road under every point kept its slope (a flat stretch), they are those of the last
-        // substep, bit for bit.
-        let projections = b.geometry.iter().map(|g| (g.radial.to_bits(), g.tangential.to_bits()));
-        let unchanged = b.maps_of.as_ref().is_some_and(|maps| maps.len() == k && maps.iter().copied().eq(projections));
-        if !unchanged {
+        // The K x K maps depend on the influence and on the points' projections only: column j
+        // on point j's, row i on point i's. Only the rows and columns of the points whose
+        // projection changed since the last substep are rebuilt (none on a flat stretch); each
+        // entry is computed as a full rebuild would, bit for bit.
+        let bits = |g: &PointGeometry| (g.radial.to_bits(), g.tangential.to_bits());
+        b.changed.clear();
+        match b.maps_of.as_ref().filter(|maps| maps.len() == k) {
+            Some(maps) => b.changed.extend((0..k).filter(|&i| maps[i] != bits(&b.geometry[i]))),
+            None => b.changed.extend(0..k),
+        }
+        if !b.changed.is_empty() {
             // w and dw at i per unit normal force at j: the force acts along the road's normal.
             let inf = &self.influence;
-            for i in 0..k {
-                for (j, g) in b.geometry.iter().enumerate() {
+            for &j in &b.changed {
+                let g = &b.geometry[j];
+                for i in 0..k {
                     let e = i * k + j;
                     b.w_per_force[e] = inf.w_radial[e] * g.radial + inf.w_tangential[e] * g.tangential;
                     b.dw_per_force[e] = inf.dw_radial[e] * g.radial + inf.dw_tangential[e] * g.tangential;
                 }
             }
-            for i in 0..k {
-                for j in 0..k {
+            for &j in &b.changed {
+                for i in 0..k {
                     b.slope_per_force[i * k + j] = derivative(&b.w_per_force, i, k, j);
                 }
             }
-            for (i, g) in b.geometry.iter().enumerate() {
-                let ds = self.arc_lengths[i];
-                for j in 0..k {
-                    let e = i * k + j;
-                    let w = b.w_per_force[e];
-                    let dw = b.dw_per_force[e] - omega * b.slope_per_force[e];
-                    b.depth_map[e] = g.radial * w;
-                    b.force_map[e] = ds * g.radial * (stiffness * w + damping * dw);
+            let mut entry = |i: usize, j: usize| {
+                let (e, g, ds) = (i * k + j, &b.geometry[i], self.arc_lengths[i]);
+                let w = b.w_per_force[e];
+                let dw = b.dw_per_force[e] - omega * b.slope_per_force[e];
+                b.depth_map[e] = g.radial * w;
+                b.force_map[e] = ds * g.radial * (stiffness * w + damping * dw);
+            };
+            for &c in &b.changed {
+                for other in 0..k {
+                    entry(other, c);
+                    entry(c, other);
                 }
             }
             let maps = b.maps_of.get_or_insert_with(|| Vec::with_capacity(k));
             maps.clear();
-            maps.extend(b.geometry.iter().map(|g| (g.radial.to_bits(), g.tangential.to_bits())));
+            maps.extend(b.geometry.iter().map(bits));
         }
         for (i, g) in b.geometry.iter().enumerate() {
             let ds = self.arc_lengths[i];
