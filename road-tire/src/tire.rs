@@ -125,10 +125,10 @@ struct Buffers {
     geometry: Vec<PointGeometry>,
     w_free: Vec<f64>,
     dw_free: Vec<f64>,
-    /// w at i per unit normal force at j, and its rate and angular derivative.
-    w_per_force: Vec<f64>,
-    dw_per_force: Vec<f64>,
-    slope_per_force: Vec<f64>,
+    /// The tread force k w + c (dw - omega dw/dphi) at i per unit held load at j, radial and
+    /// tangential (from the influence: kept while it is).
+    tread_radial: Vec<f64>,
+    tread_tangential: Vec<f64>,
     force_offset: Vec<f64>,
     force_map: Vec<f64>,
     depth_offset: Vec<f64>,
@@ -141,6 +141,8 @@ struct Buffers {
     maps_of: Option<Vec<(u64, u64)>>,
     /// The points whose projection changed since the maps were built.
     changed: Vec<usize>,
+    /// Each point's (radial, tangential) projection.
+    projections: Vec<[f64; 2]>,
 }
 
 impl Buffers {
@@ -150,9 +152,8 @@ impl Buffers {
             geometry: vec![PointGeometry::default(); k],
             w_free: v.clone(),
             dw_free: v.clone(),
-            w_per_force: m.clone(),
-            dw_per_force: m.clone(),
-            slope_per_force: m.clone(),
+            tread_radial: m.clone(),
+            tread_tangential: m.clone(),
             force_offset: v.clone(),
             force_map: m.clone(),
             depth_offset: v.clone(),
@@ -162,6 +163,7 @@ impl Buffers {
             tangential: v,
             maps_of: None,
             changed: Vec::with_capacity(k),
+            projections: Vec::with_capacity(k),
         }
     }
 }
@@ -346,19 +348,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     /// tread solve, then the ring stepped with the solved loads.
     fn substep(&mut self, h: f64, hub: &HubMotion) -> Result<SolveReport, RoadTireError> {
         let key = (h.to_bits(), self.omega.to_bits());
-        if self.influence_key != Some(key) {
-            self.ring.influence(h, &self.angles, &mut self.influence);
-            self.influence_key = Some(key);
-            if let Some(maps) = self.buffers.maps_of.as_mut() {
-                maps.clear();
-            }
-        }
-        let b = &mut self.buffers;
-        self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
         let (k, r, omega) = (self.params.points, self.ring.radius(), self.omega);
-        for (g, &direction) in b.geometry.iter_mut().zip(&self.directions) {
-            *g = point_geometry_in_direction(&self.road, hub, omega, r, direction);
-        }
         // dw/dphi by differences between neighbouring points (one-sided at the ends).
         let spacing = self.params.spacing();
         let derivative = |values: &[f64], i: usize, stride: usize, j: usize| {
@@ -366,43 +356,69 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             (values[hi * stride + j] - values[lo * stride + j]) / ((hi - lo) as f64 * spacing)
         };
         let (stiffness, damping) = (self.params.tread_stiffness, self.params.tread_damping);
-        // The K x K maps depend on the influence and on the points' projections only: column j
-        // on point j's, row i on point i's. Only the rows and columns of the points whose
-        // projection changed since the last substep are rebuilt (none on a flat stretch); each
-        // entry is computed as a full rebuild would, bit for bit.
+        if self.influence_key != Some(key) {
+            self.ring.influence(h, &self.angles, &mut self.influence);
+            self.influence_key = Some(key);
+            let (inf, b) = (&self.influence, &mut self.buffers);
+            for i in 0..k {
+                for j in 0..k {
+                    let e = i * k + j;
+                    let tread =
+                        |w: &[f64], dw: &[f64]| stiffness * w[e] + damping * (dw[e] - omega * derivative(w, i, k, j));
+                    b.tread_radial[e] = tread(&inf.w_radial, &inf.dw_radial);
+                    b.tread_tangential[e] = tread(&inf.w_tangential, &inf.dw_tangential);
+                }
+            }
+            b.maps_of = None;
+        }
+        let b = &mut self.buffers;
+        self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
+        for (g, &direction) in b.geometry.iter_mut().zip(&self.directions) {
+            *g = point_geometry_in_direction(&self.road, hub, omega, r, direction);
+        }
+        // The K x K maps depend on the influence and on the points' projections only: entry
+        // (i, j) on point i's and point j's (the load at j acts along the road's normal there,
+        // the depth and force at i are along it at i). Only the rows and columns of the points
+        // whose projection changed since the last substep are rebuilt (none on a flat stretch).
         let bits = |g: &PointGeometry| (g.radial.to_bits(), g.tangential.to_bits());
         b.changed.clear();
-        match b.maps_of.as_ref().filter(|maps| maps.len() == k) {
+        match b.maps_of.as_ref() {
             Some(maps) => b.changed.extend((0..k).filter(|&i| maps[i] != bits(&b.geometry[i]))),
             None => b.changed.extend(0..k),
         }
         if !b.changed.is_empty() {
-            // w and dw at i per unit normal force at j: the force acts along the road's normal.
             let inf = &self.influence;
-            for &j in &b.changed {
-                let g = &b.geometry[j];
-                for i in 0..k {
-                    let e = i * k + j;
-                    b.w_per_force[e] = inf.w_radial[e] * g.radial + inf.w_tangential[e] * g.tangential;
-                    b.dw_per_force[e] = inf.dw_radial[e] * g.radial + inf.dw_tangential[e] * g.tangential;
-                }
-            }
-            for &j in &b.changed {
-                for i in 0..k {
-                    b.slope_per_force[i * k + j] = derivative(&b.w_per_force, i, k, j);
-                }
-            }
-            let mut entry = |i: usize, j: usize| {
-                let (e, g, ds) = (i * k + j, &b.geometry[i], self.arc_lengths[i]);
-                let w = b.w_per_force[e];
-                let dw = b.dw_per_force[e] - omega * b.slope_per_force[e];
-                b.depth_map[e] = g.radial * w;
-                b.force_map[e] = ds * g.radial * (stiffness * w + damping * dw);
+            let (geometry, arcs) = (&b.geometry, &self.arc_lengths);
+            let (depth_map, force_map) = (&mut b.depth_map, &mut b.force_map);
+            let (tread_radial, tread_tangential) = (&b.tread_radial, &b.tread_tangential);
+            let entry = |i: usize, j: usize| {
+                let (e, gi, gj) = (i * k + j, &geometry[i], &geometry[j]);
+                let depth = gi.radial * (inf.w_radial[e] * gj.radial + inf.w_tangential[e] * gj.tangential);
+                let force = arcs[i] * gi.radial * (tread_radial[e] * gj.radial + tread_tangential[e] * gj.tangential);
+                (depth, force)
             };
-            for &c in &b.changed {
-                for other in 0..k {
-                    entry(other, c);
-                    entry(c, other);
+            let changed = &b.changed;
+            if 4 * changed.len() < k {
+                for &c in changed {
+                    for other in 0..k {
+                        (depth_map[other * k + c], force_map[other * k + c]) = entry(other, c);
+                        (depth_map[c * k + other], force_map[c * k + other]) = entry(c, other);
+                    }
+                }
+            } else {
+                // The same entries, row by row.
+                b.projections.clear();
+                b.projections.extend(geometry.iter().map(|g| [g.radial, g.tangential]));
+                let rows = depth_map.chunks_exact_mut(k).zip(force_map.chunks_exact_mut(k));
+                for (i, (depth_row, force_row)) in rows.enumerate() {
+                    let (radial, ds) = (geometry[i].radial, arcs[i]);
+                    let range = i * k..(i + 1) * k;
+                    let (wr, wt) = (&inf.w_radial[range.clone()], &inf.w_tangential[range.clone()]);
+                    let (tr, tt) = (&tread_radial[range.clone()], &tread_tangential[range]);
+                    for (j, [pr, pt]) in b.projections.iter().copied().enumerate() {
+                        depth_row[j] = radial * (wr[j] * pr + wt[j] * pt);
+                        force_row[j] = ds * radial * (tr[j] * pr + tt[j] * pt);
+                    }
                 }
             }
             let maps = b.maps_of.get_or_insert_with(|| Vec::with_capacity(k));
