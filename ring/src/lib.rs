@@ -24,4 +24,6 @@ pub use frame::{AxleLoad, Input, Inputs, StepInputs};
 pub use params::{Damping, MAX_MODES, ParameterError, TireParameters};
 pub use propagator::PropagatorKind;
 pub use spec::{Access, PARAMETERS, Parameter, ParameterSpec, Range};
-pub use tire::{ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, TireError};
+pub use tire::{
+    AngleHarmonics, ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, TireError,
+};

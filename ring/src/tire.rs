@@ -319,6 +319,41 @@ fn deformations_of(
     }
 }
 
+/// cos and sin of n (phi0 - angle) for the modes n and a set of fixed-frame angles, entry
+/// `[n * angles + i]`, for [`RingTire::peek_deflection`].
+#[derive(Clone, Debug, Default)]
+pub struct AngleHarmonics {
+    angles: Vec<f64>,
+    phi0: f64,
+    modes: usize,
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+}
+
+impl AngleHarmonics {
+    /// Computes the table again unless it is that of these angles, phi0 and modes (to the bit).
+    fn prepare(&mut self, angles: &[f64], phi0: f64, modes: usize) {
+        let same = self.modes == modes
+            && self.phi0.to_bits() == phi0.to_bits()
+            && self.angles.iter().map(|a| a.to_bits()).eq(angles.iter().map(|a| a.to_bits()));
+        if same {
+            return;
+        }
+        (self.phi0, self.modes) = (phi0, modes);
+        self.angles.clear();
+        self.angles.extend_from_slice(angles);
+        self.cos.clear();
+        self.sin.clear();
+        for n in 0..modes {
+            for &angle in angles {
+                let (sin, cos) = (n as f64 * (phi0 - angle)).sin_cos();
+                self.cos.push(cos);
+                self.sin.push(sin);
+            }
+        }
+    }
+}
+
 /// A step computed into the tire's `next` state, before it is taken.
 struct Advanced {
     ring_angle: f64,
@@ -555,6 +590,51 @@ impl RingTire {
     ) -> Result<(), TireError> {
         self.advance_next(self.time, h)?;
         deformations_of(&self.next, &self.output_weights, &self.basis, self.contact_angle(), angles, out);
+        Ok(())
+    }
+
+    /// w and dw at `angles` at the end of a step of h, as [`Self::peek_deformation`] gives them
+    /// (equal to rounding), without taking the step, from the harmonics cos, sin n (phi0 - angle)
+    /// kept in `harmonics` (computed again when the angles, phi0 or the number of modes
+    /// change): 4 N real multiply-adds per angle instead of the 3 N complex ones of Horner's
+    /// rule, and without v. No allocation once `harmonics` has held these angles.
+    pub fn peek_deflection(
+        &mut self,
+        h: f64,
+        angles: &[f64],
+        harmonics: &mut AngleHarmonics,
+        w: &mut [f64],
+        dw: &mut [f64],
+    ) -> Result<(), TireError> {
+        if let Some((index, &value)) = angles.iter().enumerate().find(|(_, a)| !a.is_finite()) {
+            return Err(TireError::NonFinitePointLoad { index, field: "angle", value });
+        }
+        self.advance_next(self.time, h)?;
+        let (modes, k) = (self.state.len(), angles.len());
+        harmonics.prepare(angles, self.contact_angle(), modes);
+        // Per mode n: w = -n Im(y e^{i n theta}), dw the same of D = dy/dt + i n Omega y (the
+        // rates of the output table, Eq. 11).
+        w.fill(0.0);
+        dw.fill(0.0);
+        for n in 1..modes {
+            let (p, r) = self.next.held(n);
+            let g = self.models[n].generator();
+            let nf = n as f64;
+            let rate = g[(0, 0)] + C::new(0.0, nf * self.models_omega);
+            let (y, d) = match self.basis.mode(n) {
+                Some(e) => {
+                    let [alpha_p, alpha_r] = e.eigenvectors().map(|nu| rate + g[(0, 1)] * nu);
+                    (p + r, alpha_p * p + alpha_r * r)
+                }
+                None => (p, rate * p + g[(0, 1)] * r),
+            };
+            let (cos, sin) = (&harmonics.cos[n * k..(n + 1) * k], &harmonics.sin[n * k..(n + 1) * k]);
+            let (w_cos, w_sin, dw_cos, dw_sin) = (-nf * y.im, -nf * y.re, -nf * d.im, -nf * d.re);
+            for (((w, dw), c), s) in w.iter_mut().zip(dw.iter_mut()).zip(cos).zip(sin) {
+                *w += w_cos * c + w_sin * s;
+                *dw += dw_cos * c + dw_sin * s;
+            }
+        }
         Ok(())
     }
 

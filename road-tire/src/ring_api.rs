@@ -2,15 +2,15 @@
 //! entered through the ring's own API (`set_point_loads`, `influence`, `deformation_at`).
 
 use crate::tire::{Influence, PatchRing};
-use ref_ring::{ContactDeformation, DynamicState, Inputs, PointLoad, RingTire};
+use ref_ring::{AngleHarmonics, DynamicState, Inputs, PointLoad, RingTire};
 
-/// The REF ring with the storage the patch needs: point loads, outputs at the points, and the
+/// The REF ring with the storage the patch needs: point loads, the harmonics at the points, and the
 /// state at the last checkpoint.
 #[derive(Clone, Debug)]
 pub struct RingPatch {
     ring: RingTire,
     loads: Vec<PointLoad>,
-    deformations: Vec<ContactDeformation>,
+    harmonics: AngleHarmonics,
     ring_influence: ref_ring::Influence,
     saved: DynamicState,
 }
@@ -21,7 +21,7 @@ impl RingPatch {
         Self {
             ring,
             loads: Vec::new(),
-            deformations: Vec::new(),
+            harmonics: AngleHarmonics::default(),
             ring_influence: ref_ring::Influence::default(),
             saved,
         }
@@ -60,12 +60,7 @@ impl PatchRing for RingPatch {
     fn free_response(&mut self, h: f64, angles: &[f64], w: &mut [f64], dw: &mut [f64]) -> Result<(), String> {
         self.loads.clear();
         self.ring.set_point_loads(&self.loads).map_err(|e| e.to_string())?;
-        self.deformations.resize(angles.len(), ContactDeformation::default());
-        self.ring.peek_deformation(h, angles, &mut self.deformations).map_err(|e| e.to_string())?;
-        for ((d, w), dw) in self.deformations.iter().zip(w.iter_mut()).zip(dw.iter_mut()) {
-            (*w, *dw) = (d.w, d.dw);
-        }
-        Ok(())
+        self.ring.peek_deflection(h, angles, &mut self.harmonics, w, dw).map_err(|e| e.to_string())
     }
 
     fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String> {
