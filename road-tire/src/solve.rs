@@ -18,6 +18,8 @@ pub struct Workspace {
     active: Vec<bool>,
     next_active: Vec<bool>,
     index: Vec<usize>,
+    /// (point, force) of the points with a force.
+    pushing: Vec<(usize, f64)>,
     /// The LU factors of the last factored matrix: U in the upper triangle, and per column the
     /// pivot row and the elimination factors of the rows below, in the order they were applied.
     lu: Vec<f64>,
@@ -46,6 +48,7 @@ impl Workspace {
             active: vec![false; k],
             next_active: vec![false; k],
             index: Vec::with_capacity(k),
+            pushing: Vec::with_capacity(k),
             lu: vec![0.0; k * k],
             pivots: vec![0; k],
             factors: vec![0.0; k * k],
@@ -82,16 +85,15 @@ pub fn solve(b: &[f64], m: &[f64], d: &[f64], dm: &[f64], work: &mut Workspace, 
         report.iterations = iteration + 1;
         solve_active(b, m, work, u);
         let mut changed = false;
+        // The points that push (u is zero off the active set).
+        work.pushing.clear();
+        work.pushing.extend(work.index.iter().map(|&i| (i, u[i])).filter(|&(_, ui)| ui != 0.0));
         for j in 0..k {
-            let row = j * k;
+            let (m_row, dm_row) = (&m[j * k..(j + 1) * k], &dm[j * k..(j + 1) * k]);
             let (mut force, mut depth) = (b[j], d[j]);
-            // u is zero off the active set.
-            for &i in &work.index {
-                let ui = u[i];
-                if ui != 0.0 {
-                    force += m[row + i] * ui;
-                    depth += dm[row + i] * ui;
-                }
+            for &(i, ui) in &work.pushing {
+                force += m_row[i] * ui;
+                depth += dm_row[i] * ui;
             }
             let push = depth > 0.0 && force > 0.0;
             work.next_active[j] = push;
@@ -176,17 +178,17 @@ fn factor(a: &mut [f64], pivots: &mut [usize], factors: &mut [f64], s: usize) {
         let pivot = (col..s).max_by(|&p, &q| a[p * s + col].abs().total_cmp(&a[q * s + col].abs())).unwrap_or(col);
         pivots[col] = pivot;
         if pivot != col {
-            for c in 0..s {
-                a.swap(col * s + c, pivot * s + c);
-            }
+            let (upper, lower) = a.split_at_mut(pivot * s);
+            upper[col * s..(col + 1) * s].swap_with_slice(&mut lower[..s]);
         }
-        let diagonal = a[col * s + col];
-        for r in col + 1..s {
-            let factor = if diagonal == 0.0 { 0.0 } else { a[r * s + col] / diagonal };
-            factors[col * s + r] = factor;
-            if factor != 0.0 {
-                for c in col..s {
-                    a[r * s + c] -= factor * a[col * s + c];
+        let (upper, lower) = a.split_at_mut((col + 1) * s);
+        let pivot_row = &upper[col * s + col..(col + 1) * s];
+        let diagonal = pivot_row[0];
+        for (row, factor) in lower.chunks_exact_mut(s).zip(&mut factors[col * s + col + 1..(col + 1) * s]) {
+            *factor = if diagonal == 0.0 { 0.0 } else { row[col] / diagonal };
+            if *factor != 0.0 {
+                for (x, p) in row[col..].iter_mut().zip(pivot_row) {
+                    *x -= *factor * p;
                 }
             }
         }
