@@ -1244,6 +1244,34 @@ mod tests {
     }
 
     #[test]
+    fn the_tabled_deflection_agrees_with_horners_rule() {
+        // Both tires, held in eigencoordinates and as (y, y'), with point loads away from phi0.
+        for mut tire in <[RingTire; 2]>::from(eigen_and_plain(PropagatorKind::Perturbation)) {
+            tire.set_point_loads(&[PointLoad::held(0.1, 2e3, -300.0), PointLoad::held(-0.05, 1e3, 0.0)]).unwrap();
+            let mut harmonics = AngleHarmonics::default();
+            for count in [25, 9] {
+                let angles: Vec<f64> = (0..count).map(|i| -0.6 + 1.2 * i as f64 / (count - 1) as f64).collect();
+                let mut horner = vec![ContactDeformation::default(); count];
+                tire.peek_deformation(1e-4, &angles, &mut horner).unwrap();
+                let before = tire.dynamic_state();
+                let (mut w, mut dw) = (vec![0.0; count], vec![0.0; count]);
+                tire.peek_deflection(1e-4, &angles, &mut harmonics, &mut w, &mut dw).unwrap();
+                assert_eq!(tire.dynamic_state(), before, "the peek takes no step");
+                // The same N terms summed two ways: each rounds at about N eps of the largest
+                // value (N = 31: 7e-15); 1e-12 of it is far below any wrong term or sign.
+                let scale =
+                    |f: fn(&ContactDeformation) -> f64| horner.iter().map(f).fold(0.0f64, |m, x| m.max(x.abs()));
+                let (w_scale, dw_scale) = (scale(|d| d.w), scale(|d| d.dw));
+                assert!(w_scale > 1e-4 && dw_scale > 1e-3, "{w_scale} {dw_scale}");
+                for (d, (w, dw)) in horner.iter().zip(w.iter().zip(&dw)) {
+                    assert!((d.w - w).abs() < 1e-12 * w_scale, "{} vs {w}", d.w);
+                    assert!((d.dw - dw).abs() < 1e-12 * dw_scale, "{} vs {dw}", d.dw);
+                }
+            }
+        }
+    }
+
+    #[test]
     fn gravity_is_felt_as_an_upward_hub_acceleration_and_hub_az_reads_as_set() {
         let mut with_gravity = RingTire::new(TireParameters::default(), PropagatorKind::FullDamping).unwrap();
         let mut with_hub_az = with_gravity.clone();

@@ -64,6 +64,12 @@ impl PatchRing for RingPatch {
     }
 
     fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String> {
+        if self.loads.capacity() < angles.len() {
+            // The ring keeps the storage of the most loads it has held: size it for all K once,
+            // so that the steps with more points in contact than before allocate nothing.
+            self.loads = angles.iter().map(|&a| PointLoad::held(a, 0.0, 0.0)).collect();
+            self.ring.set_point_loads(&self.loads).map_err(|e| e.to_string())?;
+        }
         // A point without load adds nothing to the ring's modal loads: it is left out.
         self.loads.clear();
         self.loads.extend(

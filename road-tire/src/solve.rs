@@ -213,6 +213,27 @@ mod tests {
     }
 
     #[test]
+    fn kept_factors_give_the_fresh_solution_bit_for_bit() {
+        // Three coupled points all pushing: a second solve with the same maps reuses the
+        // factors, one with a changed map entry factors again; both equal a fresh workspace's.
+        let mut m = [-1.0, -0.3, -0.1, -0.3, -1.2, -0.2, -0.1, -0.2, -0.9];
+        let (d, dm) = ([0.01; 3], [0.0; 9]);
+        let fresh = |b: &[f64], m: &[f64]| {
+            let mut u = [0.0; 3];
+            solve(b, m, &d, &dm, &mut Workspace::default(), &mut u);
+            u
+        };
+        let mut work = Workspace::default();
+        let mut u = [0.0; 3];
+        for (b, change) in [([50.0, 40.0, 30.0], 0.0), ([20.0, 45.0, 35.0], 0.0), ([20.0, 45.0, 35.0], -0.05)] {
+            m[1] += change;
+            solve(&b, &m, &d, &dm, &mut work, &mut u);
+            assert_eq!(u.map(f64::to_bits), fresh(&b, &m).map(f64::to_bits), "{b:?}");
+            assert!(u.iter().all(|&x| x > 0.0));
+        }
+    }
+
+    #[test]
     fn coupled_points_match_the_dense_solution_and_release_a_lifted_point() {
         // Point 1 pushes alone, but point 0's load lifts it off (a negative coupling in depth).
         let b = [100.0, 1.0];

@@ -137,7 +137,7 @@ struct Buffers {
     radial: Vec<f64>,
     tangential: Vec<f64>,
     /// The bits of each point's (radial, tangential) projection the K x K maps were built for;
-    /// `None` when they must be rebuilt (new influence).
+    /// empty or `None` when they must be rebuilt (new influence).
     maps_of: Option<Vec<(u64, u64)>>,
     /// The points whose projection changed since the maps were built.
     changed: Vec<usize>,
@@ -369,7 +369,9 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
                     b.tread_tangential[e] = tread(&inf.w_tangential, &inf.dw_tangential);
                 }
             }
-            b.maps_of = None;
+            if let Some(maps) = b.maps_of.as_mut() {
+                maps.clear();
+            }
         }
         let b = &mut self.buffers;
         self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
@@ -383,8 +385,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         let bits = |g: &PointGeometry| (g.radial.to_bits(), g.tangential.to_bits());
         b.changed.clear();
         match b.maps_of.as_ref() {
-            Some(maps) => b.changed.extend((0..k).filter(|&i| maps[i] != bits(&b.geometry[i]))),
-            None => b.changed.extend(0..k),
+            Some(maps) if maps.len() == k => b.changed.extend((0..k).filter(|&i| maps[i] != bits(&b.geometry[i]))),
+            _ => b.changed.extend(0..k),
         }
         if !b.changed.is_empty() {
             let inf = &self.influence;
