@@ -29,4 +29,6 @@ pub use kernel::{KERNEL_VARIABLE, KernelSelection, KernelVariant, kernel_selecti
 pub use params::{Damping, MAX_MODES, ParameterError, TireParameters};
 pub use propagator::PropagatorKind;
 pub use spec::{Access, PARAMETERS, Parameter, ParameterSpec, Range};
-pub use tire::{ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, TireError};
+pub use tire::{
+    AngleHarmonics, ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, TireError,
+};
