@@ -30,28 +30,13 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cosim_system as cs  # noqa: E402
-from reftire.fmu import example_binary, log, read_csv  # noqa: E402
+from reftire.fmu import log, monolithic_reference, peak, read_csv  # noqa: E402
 from reftire.plot import finish  # noqa: E402
 
 ROOT = cs.ROOT
 RUNNER = ROOT / "scripts" / "cosim_system_run.py"
 # (name in the libcosim CSV, name in the reference CSV, label)
 PEAKS = [("tire.axle.Fz", "axle.Fz", "vertical hub force axle.Fz [N]"), ("qc.contact.Fz", "contact.Fz", "contact force contact.Fz [N]")]
-
-
-def reference(binary: str | None, work: Path) -> dict[str, np.ndarray] | None:
-    if binary == "none":
-        return None
-    path = example_binary("cosim_reference", binary)
-    out = work / "reference"
-    subprocess.run([str(path), str(out), "--road", "cleat", "--stop", repr(cs.STOP), "--step", repr(cs.STEP)],
-                   check=True, capture_output=True, text=True)
-    return read_csv(out / "monolithic.csv")
-
-
-def peak(t: np.ndarray, x: np.ndarray) -> dict:
-    i, j = int(np.argmax(x)), int(np.argmin(x))
-    return {"max": float(x[i]), "t_max": float(t[i]), "min": float(x[j]), "t_min": float(t[j]), "static": float(x[0])}
 
 
 def main(argv=None) -> int:
@@ -71,7 +56,8 @@ def main(argv=None) -> int:
                               capture_output=True, text=True)
         if proc.returncode != 0:
             raise SystemExit(f"cleat_run: libcosim failed:\n{proc.stdout}{proc.stderr}")
-        ref = reference(args.reference, work)
+        ref = monolithic_reference("cosim_reference", args.reference, work,
+                                   ["--road", "cleat", "--stop", repr(cs.STOP), "--step", repr(cs.STEP)])
     res = read_csv(csv_path)
     t = res["time"]
     if ref is not None:

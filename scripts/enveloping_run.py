@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cosim_system as cs  # noqa: E402
-from reftire.fmu import log, read_csv, road_tire_description  # noqa: E402
+from reftire.fmu import log, read_csv, road_tire_description, write_csv  # noqa: E402
 
 ROOT = cs.ROOT
 RUNNER = ROOT / "scripts" / "cosim_system_run.py"
@@ -167,12 +167,7 @@ def main(argv=None) -> int:
             fig.tight_layout()
             fig.savefig(args.out / f"enveloping_{name}.png", dpi=120)
             plt.close(fig)
-    n = min(len(v) for v in columns.values())
-    header = list(columns)
-    with open(args.out / "enveloping.csv", "w") as f:
-        f.write(",".join(header) + "\n")
-        for i in range(n):
-            f.write(",".join(repr(float(columns[h][i])) for h in header) + "\n")
+    write_csv(args.out / "enveloping.csv", columns)
     (args.out / "enveloping_summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     log(f"  written: {args.out}/enveloping.csv, enveloping_plank.png, enveloping_step.png, enveloping_summary.json")
     return 0

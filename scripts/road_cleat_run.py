@@ -32,7 +32,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cosim_system as cs  # noqa: E402
-from reftire.fmu import example_binary, log, read_csv  # noqa: E402
+from reftire.fmu import log, monolithic_reference, peak, read_csv  # noqa: E402
 from reftire.plot import finish  # noqa: E402
 
 ROOT = cs.ROOT
@@ -49,22 +49,6 @@ def run_system(system: cs.System, fmu_dir: Path, work: Path, out: Path) -> dict[
     return read_csv(out)
 
 
-def reference(binary: str | None, work: Path) -> dict[str, np.ndarray] | None:
-    if binary == "none":
-        return None
-    path = example_binary("road_cosim_reference", binary)
-    out = work / "reference"
-    cmd = [str(path), str(out), "--road", str(cs.ROADS_DIR / cs.ROAD_FILE), "--stop", repr(cs.ROAD_MODE.stop),
-           "--step", repr(cs.ROAD_MODE.step), "--deflection", repr(cs.TIRE_STATIC_DEFLECTION)]
-    subprocess.run(cmd, check=True, capture_output=True, text=True)
-    return read_csv(out / "monolithic.csv")
-
-
-def peak(t: np.ndarray, x: np.ndarray) -> dict:
-    i, j = int(np.argmax(x)), int(np.argmin(x))
-    return {"max": float(x[i]), "t_max": float(t[i]), "min": float(x[j]), "t_min": float(t[j]), "static": float(x[0])}
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "road")
@@ -77,7 +61,9 @@ def main(argv=None) -> int:
         work = Path(tmp)
         road = run_system(cs.ROAD_MODE, args.fmu_dir, work, args.out / "road_cleat.csv")
         point = run_system(cs.POINT_CONTACT, args.fmu_dir, work, args.out / "point_cleat.csv")
-        ref = reference(args.reference, work)
+        ref = monolithic_reference("road_cosim_reference", args.reference, work, [
+            "--road", str(cs.ROADS_DIR / cs.ROAD_FILE), "--stop", repr(cs.ROAD_MODE.stop),
+            "--step", repr(cs.ROAD_MODE.step), "--deflection", repr(cs.TIRE_STATIC_DEFLECTION)])
     t, tp = road["time"], point["time"]
 
     summary: dict = {

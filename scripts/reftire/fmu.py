@@ -232,6 +232,22 @@ def example_binary(name: str, path: Path | None = None) -> Path:
     return path
 
 
+def monolithic_reference(name: str, binary: str | None, work: Path, args: Sequence[str]) -> dict[str, np.ndarray] | None:
+    """The monolithic.csv that the reference example `name` writes into work/reference with `args`
+    (its binary: `binary`, or built with cargo if missing); None if binary is "none"."""
+    if binary == "none":
+        return None
+    out = Path(work) / "reference"
+    subprocess.run([str(example_binary(name, binary)), str(out), *args], check=True, capture_output=True, text=True)
+    return read_csv(out / "monolithic.csv")
+
+
+def peak(t: np.ndarray, x: np.ndarray) -> dict:
+    """The largest and smallest values of a series, their times, and its first (static) value."""
+    i, j = int(np.argmax(x)), int(np.argmin(x))
+    return {"max": float(x[i]), "t_max": float(t[i]), "min": float(x[j]), "t_min": float(t[j]), "static": float(x[0])}
+
+
 def read_csv(path: Path) -> dict[str, np.ndarray]:
     """A CSV with a header row, as a dict of float columns."""
     with open(path, newline="") as f:
