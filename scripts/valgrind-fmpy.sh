@@ -37,6 +37,27 @@ from fmpy.fmi2 import FMU2Slave
 
 fmpy.fmi1.freeLibrary = lambda handle: None  # keep ref_tire.so mapped: memcheck names its frames
 
+
+def steps_states_and_a_nan(slave, h, nan_input):
+    """20 steps of h, an FMU state taken, serialized, deserialized and restored, and a NaN
+    input refused; returns the time reached."""
+    t = 0.0
+    for _ in range(20):
+        slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    state = slave.getFMUstate()
+    copy = slave.deSerializeFMUstate(slave.serializeFMUstate(state))
+    slave.setFMUstate(copy)
+    slave.freeFMUstate(copy)
+    slave.freeFMUstate(state)
+    try:
+        slave.setReal([nan_input], [float("nan")])
+        raise SystemExit("a NaN input was accepted")
+    except FMICallException:
+        pass
+    return t
+
+
 path = sys.argv[1]
 start = {"omega": 200.0, "contact.Fz": 1e4, "damping.zeta": 0.1, "modes": 30}
 result = simulate_fmu(path, start_values=start, stop_time=0.01, output_interval=1e-4,
@@ -53,20 +74,7 @@ slave.instantiate()
 slave.setupExperiment(startTime=0.0)
 slave.enterInitializationMode()
 slave.exitInitializationMode()
-t = 0.0
-for _ in range(20):
-    slave.doStep(currentCommunicationPoint=t, communicationStepSize=1e-4)
-    t += 1e-4
-state = slave.getFMUstate()
-copy = slave.deSerializeFMUstate(slave.serializeFMUstate(state))
-slave.setFMUstate(copy)
-slave.freeFMUstate(copy)
-slave.freeFMUstate(state)
-try:
-    slave.setReal([vr["contact.Fz"]], [float("nan")])
-    raise SystemExit("a NaN input was accepted")
-except FMICallException:
-    pass
+t = steps_states_and_a_nan(slave, 1e-4, vr["contact.Fz"])
 try:
     slave.doStep(currentCommunicationPoint=t + 1.0, communicationStepSize=1e-4)
     raise SystemExit("a gap in time was accepted")
@@ -101,20 +109,7 @@ slave.setReal([vr["hub.x"], vr["hub.z"], vr["hub.vx"], vr["omega"]], [0.9, 0.266
 slave.setupExperiment(startTime=0.0)
 slave.enterInitializationMode()
 slave.exitInitializationMode()
-t = 0.0
-for _ in range(20):
-    slave.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
-    t += 1e-3
-state = slave.getFMUstate()
-copy = slave.deSerializeFMUstate(slave.serializeFMUstate(state))
-slave.setFMUstate(copy)
-slave.freeFMUstate(copy)
-slave.freeFMUstate(state)
-try:
-    slave.setReal([vr["hub.z"]], [float("nan")])
-    raise SystemExit("a NaN input was accepted")
-except FMICallException:
-    pass
+t = steps_states_and_a_nan(slave, 1e-3, vr["hub.z"])
 slave.doStep(currentCommunicationPoint=t, communicationStepSize=1e-3)
 print("road tire, states and refused calls: axle.Fz = %.1f N" % slave.getReal([vr["axle.Fz"]])[0])
 slave.terminate()
