@@ -78,7 +78,7 @@ impl Run {
         // Above the critical speed: a warning (the damped ones grow, but not to overflow here).
         assert!(exit == OK || exit == WARNING, "instance {i}: {exit}");
         take_messages();
-        Run { fmu, case, t: 0.0, hash: 0xcbf2_9ce4_8422_2325, steps: 0 }
+        Run { fmu, case, t: 0.0, hash: threads::EMPTY_FOLD, steps: 0 }
     }
 }
 
@@ -101,11 +101,7 @@ impl threads::Run for Run {
         assert!(status == OK || status == WARNING, "step {}: {status}: {}", self.steps, last_message());
         self.t += self.case.h;
         self.steps += 1;
-        for v in self.fmu.outputs().expect("outputs") {
-            for byte in v.to_bits().to_le_bytes() {
-                self.hash = (self.hash ^ byte as u64).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
+        self.hash = threads::fold(self.hash, self.fmu.outputs().expect("outputs").iter().map(|v| v.to_bits()));
         take_messages();
     }
 

@@ -85,7 +85,7 @@ impl Run {
         );
         fmu.initialize();
         take_messages();
-        Run { fmu, case, t: 0.0, hash: 0xcbf2_9ce4_8422_2325, steps: 0 }
+        Run { fmu, case, t: 0.0, hash: threads::EMPTY_FOLD, steps: 0 }
     }
 }
 
@@ -108,11 +108,7 @@ impl threads::Run for Run {
         assert_eq!(status, OK, "step {}: {}", self.steps, last_message());
         self.t += self.case.h;
         self.steps += 1;
-        for bits in output_bits(&self.fmu) {
-            for byte in bits.to_le_bytes() {
-                self.hash = (self.hash ^ byte as u64).wrapping_mul(0x0100_0000_01b3);
-            }
-        }
+        self.hash = threads::fold(self.hash, output_bits(&self.fmu));
         take_messages();
     }
 

@@ -2,6 +2,15 @@
 
 use std::collections::HashSet;
 
+/// The fold of no outputs (the FNV-1a offset basis).
+pub const EMPTY_FOLD: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// `hash` with the bits of `values` folded in (FNV-1a over their little-endian bytes): a run's
+/// fold of every output after every step.
+pub fn fold(hash: u64, values: impl IntoIterator<Item = u64>) -> u64 {
+    values.into_iter().flat_map(u64::to_le_bytes).fold(hash, |h, byte| (h ^ byte as u64).wrapping_mul(0x0100_0000_01b3))
+}
+
 /// One instance's run, a communication step at a time.
 pub trait Run: Send {
     fn step(&mut self);
