@@ -25,7 +25,7 @@ const BROKEN: [(&str, &[&str]); 7] = [
 /// `initialize` says, with the resources folder `resources`.
 fn on_the_plank(resources: Option<&str>, initialize: bool) -> RoadFmu {
     let fmu = RoadFmu::instantiate("bad", ref_tire_road::guid(), resources, true).expect("instantiate");
-    assert_eq!(set_road_file(&fmu, &road("plank.rdf")), OK, "{}", last_message());
+    assert_eq!(fmu.set_string("road.file", &road("plank.rdf")), OK, "{}", last_message());
     assert_eq!(fmu.set_reals(&["hub.x", "hub.z", "hub.vx", "omega"], &[0.7, 0.266, 10.0, 35.0]), OK);
     if initialize {
         assert_eq!(fmu.setup(0.0), OK);
@@ -56,7 +56,7 @@ fn broken_road_files_are_refused_naming_the_file_line_and_value_and_nothing_is_k
         for (file, expected) in BROKEN {
             let absolute = broken_roads().join(file).display().to_string();
             for name in [file.to_owned(), absolute.clone()] {
-                assert_eq!(set_road_file(&fmu, &name), ERROR, "{name} was accepted");
+                assert_eq!(fmu.set_string("road.file", &name), ERROR, "{name} was accepted");
                 let message = last_message();
                 assert!(message.contains(&format!("road.file = \"{name}\"")), "{message}");
                 // The file as found, then the line and the value.
@@ -66,19 +66,19 @@ fn broken_road_files_are_refused_naming_the_file_line_and_value_and_nothing_is_k
                 }
                 assert!(message.contains("the value was not set"), "{message}");
                 if in_initialization {
-                    assert_eq!(road_file(&fmu), road("plank.rdf"));
+                    assert_eq!(fmu.get_string("road.file"), road("plank.rdf"));
                 }
             }
         }
         // A file that does not exist: the places tried are named.
-        assert_eq!(set_road_file(&fmu, "no_such_road.rdf"), ERROR);
+        assert_eq!(fmu.set_string("road.file", "no_such_road.rdf"), ERROR);
         let message = last_message();
         let tried = broken_roads().join("no_such_road.rdf").display().to_string();
         assert!(message.contains("road.file = \"no_such_road.rdf\": no such file (tried"), "{message}");
         assert!(message.contains(&tried), "{message}");
         // A folder and an unknown extension.
-        assert_eq!(set_road_file(&fmu, &broken_roads().display().to_string()), ERROR);
-        assert_eq!(set_road_file(&fmu, concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")), ERROR);
+        assert_eq!(fmu.set_string("road.file", &broken_roads().display().to_string()), ERROR);
+        assert_eq!(fmu.set_string("road.file", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")), ERROR);
         assert!(last_message().contains("unknown file extension \"toml\""));
         // Nothing of the refused files was kept: the run is that of an instance that never saw them.
         if !in_initialization {
@@ -96,9 +96,9 @@ fn a_refused_road_file_can_be_corrected_and_the_run_is_that_of_the_good_file() {
     assert_eq!(reference.exit_init(), OK);
     let reference = run_over_the_plank(&reference);
     let fmu = on_the_plank(None, true);
-    assert_eq!(set_road_file(&fmu, &broken_roads().join("nan.csv").display().to_string()), ERROR);
-    assert_eq!(set_road_file(&fmu, &road("cleat.csv")), OK, "{}", last_message());
-    assert_eq!(set_road_file(&fmu, &road("plank.rdf")), OK, "{}", last_message());
+    assert_eq!(fmu.set_string("road.file", &broken_roads().join("nan.csv").display().to_string()), ERROR);
+    assert_eq!(fmu.set_string("road.file", &road("cleat.csv")), OK, "{}", last_message());
+    assert_eq!(fmu.set_string("road.file", &road("plank.rdf")), OK, "{}", last_message());
     assert_eq!(fmu.exit_init(), OK);
     assert_eq!(run_over_the_plank(&fmu), reference);
 }
@@ -109,10 +109,10 @@ fn road_file_is_fixed_after_initialization() {
     assert_eq!(fmu.exit_init(), OK);
     fmu.run(0.0, 1e-3, 3);
     let before = output_bits(&fmu);
-    assert_eq!(set_road_file(&fmu, &road("cleat.csv")), ERROR);
+    assert_eq!(fmu.set_string("road.file", &road("cleat.csv")), ERROR);
     let message = last_message();
     assert!(message.contains("road.file") && message.contains("fixed"), "{message}");
-    assert_eq!(road_file(&fmu), road("plank.rdf"));
+    assert_eq!(fmu.get_string("road.file"), road("plank.rdf"));
     assert_eq!(output_bits(&fmu), before);
 }
 
@@ -123,7 +123,7 @@ fn a_saved_state_whose_road_file_went_bad_is_refused_on_restore() {
     let file = dir.path().join("road.csv");
     std::fs::copy(roads().join("cleat.csv"), &file).unwrap();
     let fmu = on_the_plank(None, false);
-    assert_eq!(set_road_file(&fmu, &file.display().to_string()), OK);
+    assert_eq!(fmu.set_string("road.file", &file.display().to_string()), OK);
     fmu.initialize();
     fmu.run(0.0, 1e-3, 5);
     let state = fmu.get_state();
@@ -203,7 +203,7 @@ fn ring_weight() -> f64 {
 fn a_hub_far_above_the_road_has_no_contact_and_carries_the_ring() {
     for z in [0.31, 10.0, 1e6] {
         let fmu = RoadFmu::new();
-        assert_eq!(set_road_file(&fmu, &road("cleat.csv")), OK);
+        assert_eq!(fmu.set_string("road.file", &road("cleat.csv")), OK);
         assert_eq!(fmu.set_reals(&["hub.x", "hub.z", "hub.vx", "omega"], &[0.9, z, 17.0, 60.0]), OK);
         fmu.initialize();
         let t = fmu.run(0.0, 1e-3, 30);

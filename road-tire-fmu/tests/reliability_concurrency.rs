@@ -72,7 +72,7 @@ impl Run {
     fn new(i: usize) -> Run {
         let case = case(i);
         let fmu = RoadFmu::try_new("road", false).expect("instantiate");
-        assert_eq!(set_road_file(&fmu, &case.road), OK, "{}", last_message());
+        assert_eq!(fmu.set_string("road.file", &case.road), OK, "{}", last_message());
         assert_eq!(fmu.set_integer("modes", case.modes), OK);
         assert_eq!(fmu.set_integer("contact.points", case.points), OK);
         assert_eq!(fmu.set_integer("propagator", case.propagator), OK);

@@ -2,19 +2,10 @@
 //! the hub rolls at 10 m/s, 20 mm down, plus 5 mm at 8 Hz, its kinematics set only at
 //! communication points; runs at H = 1e-3 s and H = 2.5e-4 s agree at their shared points.
 
-use fmu_kit::OK;
-use fmu_kit::testing::{Conformance, Fmu};
+mod support;
+
 use std::f64::consts::PI;
-
-struct RoadTire;
-
-impl Conformance for RoadTire {
-    type Model = ref_tire_road::RoadTireModel;
-
-    fn guid() -> String {
-        ref_tire_road::guid().to_owned()
-    }
-}
+use support::*;
 
 const SPEED: f64 = 10.0;
 const RADIUS: f64 = 0.285;
@@ -33,7 +24,7 @@ fn hub(t: f64) -> [f64; 5] {
 
 /// axle.Fz after every step of `h`, from an equilibrium start on `road` (an empty path: flat).
 fn run(road: &str, h: f64) -> Vec<f64> {
-    let fmu = Fmu::<RoadTire>::new();
+    let fmu = RoadFmu::new();
     assert_eq!(fmu.set_string("road.file", road), OK);
     assert_eq!(fmu.set_real("omega", SPEED / RADIUS), OK);
     let names = ["hub.x", "hub.z", "hub.vx", "hub.vz", "hub.az"];
@@ -59,10 +50,6 @@ fn relative_difference(road: &str) -> f64 {
     largest / swing
 }
 
-fn plank() -> String {
-    format!("{}/../roads/plank.rdf", env!("CARGO_MANIFEST_DIR"))
-}
-
 #[test]
 fn steps_of_1_ms_and_a_quarter_ms_agree_on_a_flat_road() {
     let difference = relative_difference("");
@@ -74,7 +61,7 @@ fn steps_of_1_ms_and_a_quarter_ms_agree_on_a_flat_road() {
 
 #[test]
 fn steps_of_1_ms_and_a_quarter_ms_agree_over_a_plank() {
-    let difference = relative_difference(&plank());
+    let difference = relative_difference(&road("plank.rdf"));
     eprintln!("plank: {:.3} % of the swing", 100.0 * difference);
     // Bound over a plank (10 mm, 20 mm long, sharp edges): 2 % of the swing (measured 0.06 %).
     assert!(difference < 0.02, "{difference}");

@@ -17,7 +17,7 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 /// steps; `omega(k)` is the spin at step k. Returns them with the peak contact.Fz.
 fn allocations_over_the_cleat(warm_up: usize, steps: usize, omega: impl Fn(usize) -> f64) -> (usize, f64) {
     let fmu = RoadFmu::new();
-    assert_eq!(set_road_file(&fmu, &road("cleat.csv")), OK);
+    assert_eq!(fmu.set_string("road.file", &road("cleat.csv")), OK);
     assert_eq!(fmu.set_reals(&["hub.x", "hub.z", "hub.vx", "omega"], &[0.7, 0.266, 17.0, omega(0)]), OK);
     fmu.initialize();
     let names = ["hub.x", "hub.z", "hub.vx", "hub.vz", "hub.ax", "hub.az", "omega"];

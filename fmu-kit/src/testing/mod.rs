@@ -267,6 +267,15 @@ impl<C: Conformance> Fmu<C> {
         unsafe { fmi2SetString::<Model<C>>(self.c, &r, 1, &p) }
     }
 
+    pub fn get_string(&self, name: &str) -> String {
+        let (r, mut text) = (Self::vr(name), std::ptr::null());
+        // SAFETY: live component, one value reference and a slot for the string.
+        let status = unsafe { fmi2GetString::<Model<C>>(self.c, &r, 1, &mut text) };
+        assert_eq!(status, fmi2Status_fmi2OK, "fmi2GetString {name}: {}", last_message());
+        // SAFETY: the FMU returns a NUL-terminated string that lives until its next call.
+        unsafe { std::ffi::CStr::from_ptr(text) }.to_str().expect("UTF-8").to_owned()
+    }
+
     pub fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
         let (r, v) = (Self::vr(name), value as fmi2Boolean);
         // SAFETY: live component, one element each.

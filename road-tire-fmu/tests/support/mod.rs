@@ -4,10 +4,7 @@
 
 #![allow(dead_code)]
 
-use fmu_kit::exports::{fmi2GetString, fmi2SetString};
-use fmu_kit::fmi2::fmi2Status;
 use fmu_kit::testing::{Conformance, Fmu};
-use std::ffi::{CStr, CString};
 use std::path::PathBuf;
 
 #[allow(unused_imports)]
@@ -40,21 +37,6 @@ pub fn broken_roads() -> PathBuf {
 /// An example road by its absolute path.
 pub fn road(name: &str) -> String {
     roads().join(name).display().to_string()
-}
-
-pub fn set_road_file(fmu: &RoadFmu, value: &str) -> fmi2Status {
-    let (r, text) = (RoadFmu::vr("road.file"), CString::new(value).unwrap());
-    // SAFETY: live component, one value reference and one NUL-terminated string.
-    unsafe { fmi2SetString::<ref_tire_road::RoadTireModel>(fmu.c, &r, 1, &text.as_ptr()) }
-}
-
-pub fn road_file(fmu: &RoadFmu) -> String {
-    let (r, mut text) = (RoadFmu::vr("road.file"), std::ptr::null());
-    // SAFETY: live component, one value reference and a slot for the string.
-    let status = unsafe { fmi2GetString::<ref_tire_road::RoadTireModel>(fmu.c, &r, 1, &mut text) };
-    assert_eq!(status, OK, "{}", last_message());
-    // SAFETY: the FMU returns a NUL-terminated string that lives until its next call.
-    unsafe { CStr::from_ptr(text) }.to_str().unwrap().to_owned()
 }
 
 /// Every Real output, bit for bit.
