@@ -2,8 +2,9 @@
 # Runs the FMI call-sequence fuzz test of the conformance suite (fmu_kit::testing::fuzz: random
 # call sequences through the generic fmi2 functions) under AddressSanitizer and LeakSanitizer for
 # a bounded time, FUZZ_SECONDS in all (default 60): two fifths for the tire (tests/fmi_conformance.rs,
-# with its seed corpus in tests/fuzz_corpus/), one fifth for the quarter car
-# (quarter-car-fmu/tests/fmi_lifecycle.rs) and two fifths for the road-mode tire
+# with its seed corpus in tests/fuzz_corpus/), a tenth each for the quarter car
+# (quarter-car-fmu/tests/fmi_lifecycle.rs) and the half car (half-car-fmu/tests/conformance.rs),
+# and two fifths for the road-mode tire
 # (road-tire-fmu/tests/conformance.rs, its road.file set to example and broken road files; its
 # sequences cost about 100 times the tire's), after the in-process FMI tests. Any invalid access
 # or leak fails the run.
@@ -23,17 +24,21 @@ export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_strin
 target=x86_64-unknown-linux-gnu
 seconds="${FUZZ_SECONDS:-60}"
 tire_seconds=$((seconds * 2 / 5))
-quarter_car_seconds=$((seconds / 5))
-road_seconds=$((seconds - tire_seconds - quarter_car_seconds))
+quarter_car_seconds=$((seconds / 10))
+half_car_seconds=$((seconds / 10))
+road_seconds=$((seconds - tire_seconds - quarter_car_seconds - half_car_seconds))
 # The in-process FMI tests first (the suites but their fuzz tests, bad input in every state and
 # road files, threads): about 15 s for the tire, 10 s for the road tire.
 cargo test -q --target "$target" --test fmi_lifecycle --test reliability_bad_input --test reliability_concurrency \
     --test fmi_conformance -- --skip random_call_sequences
 cargo test -q --target "$target" -p road-tire-fmu --test reliability_bad_input --test reliability_concurrency \
     --test conformance -- --skip random_call_sequences
+cargo test -q --target "$target" -p half-car-fmu --test conformance -- --skip random_call_sequences
 FUZZ_SECONDS="$tire_seconds" cargo test -q --target "$target" --test fmi_conformance random_call_sequences \
     -- --test-threads 2 --nocapture
 FUZZ_SECONDS="$quarter_car_seconds" cargo test -q --target "$target" -p quarter-car-fmu --test fmi_lifecycle \
+    random_call_sequences -- --nocapture
+FUZZ_SECONDS="$half_car_seconds" cargo test -q --target "$target" -p half-car-fmu --test conformance \
     random_call_sequences -- --nocapture
 FUZZ_SECONDS="$road_seconds" cargo test -q --target "$target" -p road-tire-fmu --test conformance \
     random_call_sequences -- --nocapture
