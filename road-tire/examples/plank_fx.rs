@@ -1,8 +1,9 @@
 //! The fore-aft force of the enveloping roll over a 10 x 20 mm plank (docs/road.md,
-//! "Enveloping"), for bevels and point counts given on the command line:
+//! "Enveloping"), for bevels, point counts and tread edge radii (default 5 mm) given on the
+//! command line:
 //!
-//!     cargo run --release -p road-tire --example plank_fx -- [--csv FILE] BEVEL_MM:POINTS ...
-//!     cargo run --release -p road-tire --example plank_fx -- --standing BEVEL_MM:POINTS ...
+//!     cargo run --release -p road-tire --example plank_fx -- [--csv FILE] BEVEL_MM:POINTS[:EDGE_MM] ...
+//!     cargo run --release -p road-tire --example plank_fx -- --standing BEVEL_MM:POINTS[:EDGE_MM] ...
 //!
 //! Prints, for each case, the mean axle.Fx and contact.Fx while the plank is ahead of the hub
 //! (climb) and behind it (descent), and the extremes of the low-passed axle.Fx; with
@@ -35,21 +36,44 @@ struct Sample {
     contact_fz: f64,
 }
 
-/// The tire (full damping, with gravity) on the 10 mm plank with `bevel`, at `points` points,
-/// and its radius.
-fn plank_tire(bevel: f64, points: usize) -> (RoadTire<RingPatch, RoadSurface>, f64) {
+/// A case of the command line: the plank's bevel [m], the contact points and the tread's edge
+/// radius [m].
+#[derive(Clone, Copy)]
+struct Case {
+    bevel: f64,
+    points: usize,
+    edge_radius: f64,
+}
+
+impl Case {
+    /// BEVEL_MM:POINTS[:EDGE_MM].
+    fn parse(text: &str) -> Case {
+        let fields: Vec<&str> = text.split(':').collect();
+        let mm = |f: &str| 1e-3 * f.parse::<f64>().expect("a length in mm");
+        assert!(fields.len() == 2 || fields.len() == 3, "BEVEL_MM:POINTS[:EDGE_MM], not {text}");
+        Case {
+            bevel: mm(fields[0]),
+            points: fields[1].parse().expect("a number of points"),
+            edge_radius: fields.get(2).map_or(road_tire::params::DEFAULT_EDGE_RADIUS, |f| mm(f)),
+        }
+    }
+}
+
+/// The tire (full damping, with gravity) on the 10 mm plank of the case, and its radius.
+fn plank_tire(case: Case) -> (RoadTire<RingPatch, RoadSurface>, f64) {
+    let Case { bevel, points, edge_radius } = case;
     let params = TireParameters::default();
     let r = params.radius;
     let mut ring = RingTire::new(params, PropagatorKind::FullDamping).unwrap();
     ring.set_gravity(GRAVITY).unwrap();
     let plank = Plank { height: 0.01, start: START, length: LENGTH, bevel_edge_length: bevel, edge_rounded: false };
     let road = RoadSurface::new(Road::new(Shape::Plank(plank)));
-    let contact = ContactParameters { points, ..Default::default() };
+    let contact = ContactParameters { points, edge_radius, ..Default::default() };
     (RoadTire::new(RingPatch::new(ring), road, contact).unwrap(), r)
 }
 
-fn roll(bevel: f64, points: usize) -> Vec<Sample> {
-    let (mut tire, r) = plank_tire(bevel, points);
+fn roll(case: Case) -> Vec<Sample> {
+    let (mut tire, r) = plank_tire(case);
     let mut samples = Vec::new();
     let record = |tire: &RoadTire<RingPatch, RoadSurface>| {
         let (axle, out) = (tire.ring().ring().axle_load(), tire.outputs());
@@ -67,8 +91,8 @@ fn roll(bevel: f64, points: usize) -> Vec<Sample> {
 
 /// The settled axle.Fx and contact.Fx of the standing tire with the plank's centre `ahead` of
 /// the hub.
-fn standing(bevel: f64, points: usize, ahead: f64) -> (f64, f64, f64) {
-    let (mut tire, r) = plank_tire(bevel, points);
+fn standing(case: Case, ahead: f64) -> (f64, f64, f64) {
+    let (mut tire, r) = plank_tire(case);
     let x = START + 0.5 * LENGTH - ahead;
     tire.set_hub(HubMotion { x, z: r - DEFLECTION, ..Default::default() }).unwrap();
     tire.settle().unwrap();
@@ -98,30 +122,31 @@ fn main() {
     }
     if args.first().map(String::as_str) == Some("--standing") {
         for case in &args[1..] {
-            let (bevel_mm, points) = case.split_once(':').expect("BEVEL_MM:POINTS");
-            let (bevel_mm, points): (f64, usize) = (bevel_mm.parse().unwrap(), points.parse().unwrap());
+            let case = Case::parse(case);
+            let (bevel_mm, points, edge_mm) = (1e3 * case.bevel, case.points, 1e3 * case.edge_radius);
             for i in -14..=14 {
                 let ahead = 0.01 * i as f64;
-                let (axle, contact, fz) = standing(1e-3 * bevel_mm, points, ahead);
+                let (axle, contact, fz) = standing(case, ahead);
                 println!(
-                    "{bevel_mm} {points} ahead {ahead:.2}: axle.Fx {axle:.1} contact.Fx {contact:.1} contact.Fz {fz:.0}"
+                    "{bevel_mm} {points} {edge_mm} ahead {ahead:.2}: axle.Fx {axle:.1} contact.Fx {contact:.1} contact.Fz {fz:.0}"
                 );
             }
         }
         return;
     }
     if let Some(f) = csv.as_mut() {
-        writeln!(f, "bevel_mm,points,x,axle_fx,axle_fz,contact_fx,contact_fz,axle_fx_lp,contact_fx_lp").unwrap();
+        writeln!(f, "bevel_mm,points,edge_mm,x,axle_fx,axle_fz,contact_fx,contact_fz,axle_fx_lp,contact_fx_lp")
+            .unwrap();
     }
     println!(
-        "| bevel [mm] | points | climb axle.Fx | climb contact.Fx | descent axle.Fx | descent contact.Fx | min lp axle.Fx (at x) | max lp axle.Fx (at x) | lp axle.Fx < 0 in climb | lp > 0 in descent | rise of axle.Fz |"
+        "| bevel [mm] | points | edge radius [mm] | climb axle.Fx | climb contact.Fx | descent axle.Fx | descent contact.Fx | min lp axle.Fx (at x) | max lp axle.Fx (at x) | lp axle.Fx < 0 in climb | lp > 0 in descent | rise of axle.Fz |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     let centre = START + 0.5 * LENGTH;
     for case in &args {
-        let (bevel_mm, points) = case.split_once(':').expect("BEVEL_MM:POINTS");
-        let (bevel_mm, points): (f64, usize) = (bevel_mm.parse().unwrap(), points.parse().unwrap());
-        let samples = roll(1e-3 * bevel_mm, points);
+        let case = Case::parse(case);
+        let (bevel_mm, points, edge_mm) = (1e3 * case.bevel, case.points, 1e3 * case.edge_radius);
+        let samples = roll(case);
         let axle_lp = low_pass(&samples.iter().map(|s| s.axle_fx).collect::<Vec<_>>());
         let contact_lp = low_pass(&samples.iter().map(|s| s.contact_fx).collect::<Vec<_>>());
         let mean = |lo: f64, hi: f64, f: &dyn Fn(&Sample) -> f64| {
@@ -143,7 +168,7 @@ fn main() {
         let flat = samples[0].axle_fz;
         let rise = samples.iter().map(|s| s.axle_fz - flat).fold(0.0, f64::max);
         println!(
-            "| {bevel_mm} | {points} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} ({:.3}) | {:.1} ({:.3}) | {:.2} | {:.2} | {:.0} |",
+            "| {bevel_mm} | {points} | {edge_mm} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} ({:.3}) | {:.1} ({:.3}) | {:.2} | {:.2} | {:.0} |",
             mean(climb.0, climb.1, &|s| s.axle_fx),
             mean(climb.0, climb.1, &|s| s.contact_fx),
             mean(descent.0, descent.1, &|s| s.axle_fx),
@@ -160,7 +185,7 @@ fn main() {
             for (i, s) in samples.iter().enumerate() {
                 writeln!(
                     f,
-                    "{bevel_mm},{points},{},{},{},{},{},{},{}",
+                    "{bevel_mm},{points},{edge_mm},{},{},{},{},{},{},{}",
                     s.x, s.axle_fx, s.axle_fz, s.contact_fx, s.contact_fz, axle_lp[i], contact_lp[i]
                 )
                 .unwrap();

@@ -34,6 +34,62 @@ impl<T: Surface> Surface for std::sync::Arc<T> {
     }
 }
 
+/// The road as the tread meets it (docs/road.md, "Sharp edges"): the upper corner of every
+/// vertical face rounded with the radius `min(radius, the face's height)`, the tread's bridging
+/// length (`tread.edge_radius`). On the high side within that radius of the face the height is
+/// lowered by the quarter circle's drop `rho - sqrt(rho^2 - (rho - u)^2)` (u the distance from
+/// the face), and the face is reported up to where the arc begins. Radius 0 is the road itself.
+#[derive(Clone, Copy, Debug)]
+pub struct RoundedEdges<'a, S: ?Sized> {
+    pub road: &'a S,
+    pub radius: f64,
+}
+
+impl<S: Surface + ?Sized> RoundedEdges<'_, S> {
+    /// The face's arc radius, given the heights before and after it.
+    fn arc_radius(&self, before: f64, after: f64) -> f64 {
+        self.radius.min((after - before).abs())
+    }
+}
+
+impl<S: Surface + ?Sized> Surface for RoundedEdges<'_, S> {
+    fn height(&self, x: f64) -> f64 {
+        self.height_and_slope(x, &mut 0).0
+    }
+    fn slope(&self, x: f64) -> f64 {
+        self.height_and_slope(x, &mut 0).1
+    }
+    fn height_and_slope(&self, x: f64, cursor: &mut usize) -> (f64, f64) {
+        let (height, slope) = self.road.height_and_slope(x, cursor);
+        if self.radius <= 0.0 {
+            return (height, slope);
+        }
+        // Where two arcs overlap (a plank shorter than two radii), the lower one.
+        let (mut drop, mut drop_slope) = (0.0, 0.0);
+        self.road.faces(x - self.radius, x + self.radius, &mut |xf, before, after| {
+            let rho = self.arc_radius(before, after);
+            let ahead = after > before;
+            let u = if ahead { x - xf } else { xf - x };
+            if u > 0.0 && u < rho {
+                let (s, root) = (rho - u, (u * (2.0 * rho - u)).sqrt());
+                if rho - root > drop {
+                    drop = rho - root;
+                    // The arc turns vertical at the face: at most the slope of a vertical face.
+                    let steep = s / root.max(s * 1e-12);
+                    drop_slope = if ahead { steep } else { -steep };
+                }
+            }
+        });
+        (height - drop, slope + drop_slope)
+    }
+    fn faces(&self, x0: f64, x1: f64, found: &mut dyn FnMut(f64, f64, f64)) {
+        self.road.faces(x0, x1, &mut |xf, before, after| {
+            let rho = self.arc_radius(before, after);
+            if after > before { found(xf, before, after - rho) } else { found(xf, before - rho, after) }
+        });
+    }
+}
+
 /// The flat road at the datum.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FlatRoad;
@@ -119,6 +175,7 @@ pub fn point_geometry(road: &impl Surface, hub: &HubMotion, omega: f64, radius: 
 /// point's x (first order, like the ring), or a vertical face of the road (a sharp edge) if that
 /// is nearer, whose normal is horizontal. The road is sampled where the tread is: in the patch w0
 /// is of the order of the deflection, as large as a cleat.
+#[inline]
 pub fn point_geometry_in_direction(
     road: &impl Surface,
     hub: &HubMotion,
@@ -236,6 +293,48 @@ mod tests {
         let hub = HubMotion { z: 0.009 + r * phi.cos(), ..Default::default() };
         let g = point_geometry(&StepUp, &hub, 0.0, r, phi);
         assert!((g.depth - 0.001).abs() < 1e-12 && g.normal == [0.0, 1.0]);
+    }
+
+    #[test]
+    fn rounded_edges_turn_a_step_into_a_quarter_circle_above_a_shorter_face() {
+        let rounded = |radius| RoundedEdges { road: &StepUp, radius };
+        let (xf, h, rho) = (0.05, 0.01, 0.004);
+        for u in [1e-9, 1e-4, 0.001, 0.002, 0.0035, 0.0039999] {
+            let (z, slope) = rounded(rho).height_and_slope(xf + u, &mut 0);
+            // On the circle of centre (xf + rho, h - rho) (rounding: 1e-17 m).
+            let (dx, dz) = (xf + u - (xf + rho), z - (h - rho));
+            assert!((dx.hypot(dz) - rho).abs() < 1e-15, "{u}: {}", dx.hypot(dz));
+            // Its slope is the circle's, -dx / dz (a vertical tangent at the face).
+            assert!((slope + dx / dz).abs() <= 1e-9 * (dx / dz).abs(), "{u}: {slope} vs {}", -dx / dz);
+        }
+        // The road itself beyond the arc, before the face, and at radius 0.
+        for x in [xf + rho, 0.06, 0.0, xf - 1e-6] {
+            assert_eq!(rounded(rho).height_and_slope(x, &mut 0), (StepUp.height(x), 0.0));
+        }
+        assert_eq!(rounded(0.0).height(xf + 1e-4), h);
+        // The face ends where the arc begins; a radius above the step's height is cut to it.
+        let faces = |radius| {
+            let mut found = Vec::new();
+            rounded(radius).faces(0.0, 1.0, &mut |x, before, after| found.push((x, before, after)));
+            found
+        };
+        assert_eq!(faces(rho), vec![(xf, 0.0, h - rho)]);
+        assert_eq!(faces(0.02), vec![(xf, 0.0, 0.0)]);
+        assert!((rounded(0.02).height(xf + 0.005) - (h - (h - (h * h - 0.005f64.powi(2)).sqrt()))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_rounded_sharp_edge_pushes_the_tire_back_and_up() {
+        // A point 2 mm past the face and 2 mm below the top: with a 4 mm radius the face ends
+        // 6 mm up, and the point meets the arc, whose normal tilts back by asin(2 / 4) there.
+        let r = 0.3;
+        let phi: f64 = (0.052f64 / r).asin();
+        let hub = HubMotion { z: 0.008 + r * phi.cos(), ..Default::default() };
+        let road = RoundedEdges { road: &StepUp, radius: 0.004 };
+        let g = point_geometry(&road, &hub, 0.0, r, phi);
+        assert!(g.normal[0] < 0.0 && g.normal[1] > 0.0 && g.tangential < 0.0, "{g:?}");
+        let tilt = (-g.normal[0]).atan2(g.normal[1]);
+        assert!((tilt - 0.5f64.asin()).abs() < 1e-12, "{tilt}");
     }
 
     /// Flat up to x = 0.0867, then rising at 45 degrees.

@@ -17,7 +17,7 @@ pub mod road_surface;
 pub mod solve;
 pub mod tire;
 
-pub use geometry::{FlatRoad, HubMotion, PointGeometry, Surface, point_geometry};
+pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry};
 pub use params::{ContactParameter, ContactParameterError, ContactParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;

@@ -15,6 +15,10 @@ pub struct ContactParameters {
     pub arc: f64,
     /// Internal substep [s]: a communication step is split into substeps of at most this length.
     pub substep: f64,
+    /// The radius with which the tread meets the road's sharp edges [m] (docs/road.md, "Sharp
+    /// edges"): the upper corner of each vertical face taken as a quarter circle of
+    /// min(this, the face's height); 0 meets it sharp.
+    pub edge_radius: f64,
 }
 
 impl Default for ContactParameters {
@@ -25,6 +29,7 @@ impl Default for ContactParameters {
             points: 31,
             arc: 0.6,
             substep: 2.5e-4,
+            edge_radius: DEFAULT_EDGE_RADIUS,
         }
     }
 }
@@ -34,6 +39,10 @@ impl Default for ContactParameters {
 pub const DEFAULT_TREAD_STIFFNESS: f64 = 3.0e6;
 /// See docs/road.md: a tread loss factor k / (c omega) of 0.05 at the 80 Hz hub mode.
 pub const DEFAULT_TREAD_DAMPING: f64 = 300.0;
+/// See docs/road.md, "Sharp edges": the length t sqrt(G / E) = t / sqrt(3) over which a
+/// shear-coupled rubber layer of thickness t bridges a step in its surface, for the 9 mm of
+/// tread (8 mm pattern depth on its base) of a new passenger tire.
+pub const DEFAULT_EDGE_RADIUS: f64 = 5e-3;
 /// The most contact points a tire takes (the solve is dense in the points).
 pub const MAX_POINTS: usize = 201;
 
@@ -45,6 +54,7 @@ pub enum ContactParameter {
     Points,
     Arc,
     Substep,
+    EdgeRadius,
 }
 
 impl ContactParameter {
@@ -56,6 +66,7 @@ impl ContactParameter {
             ContactParameter::Points => "contact.points",
             ContactParameter::Arc => "contact.arc",
             ContactParameter::Substep => "contact.h",
+            ContactParameter::EdgeRadius => "tread.edge_radius",
         }
     }
 }
@@ -94,6 +105,9 @@ impl ContactParameters {
         }
         if !(self.substep.is_finite() && self.substep > 0.0) {
             return fail(Substep, self.substep, "finite and > 0");
+        }
+        if !(self.edge_radius.is_finite() && self.edge_radius >= 0.0) {
+            return fail(EdgeRadius, self.edge_radius, "finite and >= 0");
         }
         Ok(())
     }

@@ -120,6 +120,48 @@ mod tests {
     }
 
     #[test]
+    fn a_sharp_plank_met_with_rounded_edges_is_the_teimorbit_plank_with_rounded_edges() {
+        // ref-road's EDGE_ROUNDED plank, written apart from RoundedEdges: the same heights and
+        // slopes (rounding: 1e-17 m; the slopes 1e-12 relative, away from the vertical tangents)
+        // and faces up to where the arcs begin (its faces are found 1e-9 m into the arcs, whose
+        // height there is sqrt(2 rho 1e-9) = 3.2e-6 m).
+        use crate::geometry::RoundedEdges;
+        let sharp = Plank { height: 0.01, start: 1.0, length: 0.02, bevel_edge_length: 0.0, edge_rounded: false };
+        let sharp = RoadSurface::new(Road::new(Shape::Plank(sharp)));
+        let met = RoundedEdges { road: &sharp, radius: 0.005 };
+        let rounded = Plank {
+            bevel_edge_length: 0.005,
+            edge_rounded: true,
+            ..*match sharp.road().shape() {
+                Shape::Plank(p) => p,
+                _ => unreachable!(),
+            }
+        };
+        let rounded = RoadSurface::new(Road::new(Shape::Plank(rounded)));
+        for i in 0..=400 {
+            let x = 0.99 + i as f64 * 1e-4 + 3e-7;
+            let ((z, slope), (z_ref, slope_ref)) =
+                (met.height_and_slope(x, &mut 0), rounded.height_and_slope(x, &mut 0));
+            assert!((z - z_ref).abs() < 1e-16, "height at {x}: {z} vs {z_ref}");
+            assert!(
+                (slope - slope_ref).abs() <= 1e-12 * slope_ref.abs().max(1.0),
+                "slope at {x}: {slope} vs {slope_ref}"
+            );
+        }
+        let faces = |surface: &dyn Surface| {
+            let mut found = Vec::new();
+            surface.faces(0.0, 2.0, &mut |x, before, after| found.push([x, before, after]));
+            found
+        };
+        let (met_faces, rounded_faces) = (faces(&met), faces(&rounded));
+        assert_eq!(met_faces, vec![[1.0, 0.0, 0.005], [1.02, 0.005, 0.0]]);
+        assert_eq!(rounded_faces.len(), 2);
+        for (a, b) in met_faces.iter().zip(&rounded_faces) {
+            assert!(a.iter().zip(b).all(|(a, b)| (a - b).abs() < 4e-6), "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
     fn a_polyline_gives_height_and_slope_at_once_as_apart() {
         // To the bit, at the points, between them, outside and at NaN, with an offset.
         let shape =

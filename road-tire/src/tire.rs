@@ -1,7 +1,7 @@
 //! The tire on a road: the ring, the tread contact patch and the hub's path over a
 //! communication step (docs/road.md).
 
-use crate::geometry::{HubMotion, PointGeometry, Surface, point_geometry_in_direction};
+use crate::geometry::{HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry_in_direction};
 use crate::params::{ContactParameterError, ContactParameters};
 use crate::solve::{self, SolveReport, Workspace};
 use multiversion::multiversion;
@@ -426,10 +426,17 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     /// deflection), with the hub at `hub`.
     fn sample_road(&mut self, hub: &HubMotion) {
         let (r, b) = (self.ring.radius(), &mut self.buffers);
+        // The edges are rounded only where a face is within reach of the points (2 r covers the
+        // tread's bulge): elsewhere the road is taken as it is, without a search per point.
+        let mut face_near = false;
+        let reach = 2.0 * r + self.params.edge_radius;
+        self.road.faces(hub.x - reach, hub.x + reach, &mut |_, _, _| face_near = true);
+        let radius = if face_near { self.params.edge_radius } else { 0.0 };
+        let road = RoundedEdges { road: &self.road, radius };
         self.ring.deflection(&self.angles, &mut b.w_now);
         let points = b.geometry.iter_mut().zip(&self.directions).zip(&b.w_now).zip(&mut b.road_cursors);
         for (((g, &direction), &w_now), cursor) in points {
-            *g = point_geometry_in_direction(&self.road, hub, self.omega, r, w_now, direction, cursor);
+            *g = point_geometry_in_direction(&road, hub, self.omega, r, w_now, direction, cursor);
         }
     }
 

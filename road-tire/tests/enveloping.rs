@@ -121,12 +121,12 @@ fn low_pass(values: &[f64]) -> Vec<f64> {
     average(&average(values))
 }
 
-#[test]
-fn a_bevelled_plank_pushes_the_rolling_hub_back_while_it_climbs_and_forward_while_it_comes_down() {
-    let samples = roll(Road::new(Shape::Plank(bevelled_plank())), 1.3);
+/// Asserts that axle.Fx of a roll over a plank 20 mm long from START pushes the hub back while
+/// the wheel climbs and forward while it comes down (docs/road.md, "Enveloping").
+fn assert_back_while_climbing_and_forward_coming_down(samples: &[Sample]) {
     let flat = samples[0].fz;
     let half_patch = 0.5 * samples[0].contact_length;
-    let onset = first_rise(&samples, 0.02);
+    let onset = first_rise(samples, 0.02);
     assert!(onset < START - half_patch, "onset at {onset}, half patch {half_patch}");
     // Climbing: the plank's centre ahead of the hub and within the reach of the tread (0.123 m
     // plus half the plank); coming down: behind it.
@@ -137,15 +137,13 @@ fn a_bevelled_plank_pushes_the_rolling_hub_back_while_it_climbs_and_forward_whil
         let v: Vec<f64> = samples.iter().filter(within(w)).map(|s| s.fx).collect();
         v.iter().sum::<f64>() / v.len() as f64
     };
-    // Measured -17.5 N and +13.9 N at these 31 points, -13.6 and +13.0 at 121 and 201 (docs/
-    // road.md). A sixth of a thousandth of the load (-6.4 N, +6.4 N) is half the resolved push;
-    // the road sampled on the undeformed circle gave -0.6 and -0.3 N, the sharp plank gives
-    // -3.7 and -1.4 N.
+    // Two thousandths of the load (6.4 N) is about half the push resolved at 121 points and
+    // more (docs/road.md: 10-11 N); sharp edges met sharp give -3.7 and -1.4 N.
     let (back, forward) = (mean(climb), mean(descent));
     assert!(back < -0.002 * flat && forward > 0.002 * flat, "mean axle.Fx {back} climbing, {forward} coming down");
     // Low-passed, the push is back over the patch's approach and forward over its departure:
     // its extremes lie in the two windows, and it has that sign over most of the 0.1 m on either
-    // side of the plank (measured 0.89 and 0.89; the sharp plank 0.43 and 0.35).
+    // side of the plank (measured 0.82 and more at 31 points; sharp edges met sharp 0.43 and 0.35).
     let lp = low_pass(&samples.iter().map(|s| s.fx).collect::<Vec<_>>());
     let at = |pick: fn(f64, f64) -> bool| {
         (0..lp.len()).reduce(|a, b| if pick(lp[b], lp[a]) { b } else { a }).map(|i| samples[i].x).unwrap()
@@ -159,6 +157,36 @@ fn a_bevelled_plank_pushes_the_rolling_hub_back_while_it_climbs_and_forward_whil
     };
     let (backward, forward) = (share((centre - 0.1, centre), -1.0), share((centre, centre + 0.1), 1.0));
     assert!(backward > 0.75 && forward > 0.75, "low-passed axle.Fx back over {backward}, forward over {forward}");
+}
+
+#[test]
+fn a_bevelled_plank_pushes_the_rolling_hub_back_while_it_climbs_and_forward_while_it_comes_down() {
+    // Measured at these 31 points: means -13.8 N and +12.8 N, shares 0.93 and 0.88.
+    assert_back_while_climbing_and_forward_coming_down(&roll(Road::new(Shape::Plank(bevelled_plank())), 1.3));
+}
+
+#[test]
+fn a_sharp_plank_pushes_the_rolling_hub_back_while_it_climbs_and_forward_while_it_comes_down() {
+    // The tread meets the sharp edges rounded with tread.edge_radius (5 mm): measured at the 31
+    // default points -17.6 N and +11.3 N, shares 0.94 and 0.82.
+    assert_back_while_climbing_and_forward_coming_down(&roll(plank(0.01, 0.02), 1.3));
+}
+
+#[test]
+fn sharp_edges_met_sharp_give_no_net_fore_aft_push() {
+    // With tread.edge_radius = 0 the faces act only on tread above the road's level, at the
+    // patch's ends, and their pushes cancel (docs/road.md, "Sharp edges"): the climbing mean is
+    // -3.7 N and the descending one -1.4 N, both within 0.002 of the load, where the rounded
+    // edges give -17.6 and +11.3 N.
+    let contact = ContactParameters { edge_radius: 0.0, ..Default::default() };
+    let samples = roll_with(plank(0.01, 0.02), 1.3, contact);
+    let (flat, centre) = (samples[0].fz, START + 0.01);
+    let mean = |lo: f64, hi: f64| {
+        let v: Vec<f64> = samples.iter().filter(|s| s.x > lo && s.x <= hi).map(|s| s.fx).collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let (climbing, descending) = (mean(centre - 0.14, centre), mean(centre, centre + 0.14));
+    assert!(climbing.abs() < 0.002 * flat && descending.abs() < 0.002 * flat, "{climbing}, {descending}");
 }
 
 /// The standing tire's axle.Fx with the bevelled plank's centre `ahead` of the hub: settled, and
@@ -188,15 +216,16 @@ fn standing_fx(ahead: f64) -> (f64, f64) {
 fn the_settled_tire_on_a_bevelled_plank_is_the_stepped_one_and_its_mirror_image() {
     // Near the front end of the loaded patch, where the ring's deflection moves the tread
     // several millimetres back from the undeformed circle: off a bevel for some points. The
-    // settle samples the road where the settled tread is: one pass, on the road under the
-    // undeformed circle, gives -50.2 N where the stepped tire settles at +30.2 N. (A single
+    // settle samples the road where the settled tread is (one pass, on the road under the
+    // undeformed circle, settled 80 N away from the stepped tire before the edges were rounded,
+    // -50.2 N against +30.2 N). (A single
     // position samples the ripple of the bevels' points, +-60 N at 121 points: its sign says
     // nothing of the plank's; the rolling test above averages it.)
     let (ahead, stepped_ahead) = standing_fx(0.06);
     let (behind, stepped_behind) = standing_fx(-0.06);
     // 0.3 s is 24 periods of the slowest (80 Hz) mode at its damping: settled to 1e-6 of the load.
-    // Measured +30.19 N both ways, 1.6e-5 N apart; 1e-3 N (3e-7 of the load) is far below the
-    // 80 N of a settle on the wrong road.
+    // Measured +16.0 N settled and stepped (the faces met with tread.edge_radius 5 mm); 1e-3 N
+    // (3e-7 of the load) is far below the 80 N of a settle on the wrong road.
     assert!((ahead - stepped_ahead).abs() < 1e-3, "{ahead} vs {stepped_ahead}");
     assert!((behind - stepped_behind).abs() < 1e-3, "{behind} vs {stepped_behind}");
     // Mirror images: equal and opposite, to the contact solve's tolerance (1e-9 of the load).
