@@ -28,6 +28,7 @@ pub enum Binding {
     InitEquilibrium,
     TreadStiffness,
     TreadDamping,
+    TreadEdgeRadius,
     ContactPoints,
     ContactArc,
     ContactSubstep,
@@ -127,6 +128,9 @@ pub fn variables() -> Vec<RoadVariable> {
     t.push("tread.k", Parameter, real("N/m2", Some(c.tread_stiffness)), B::TreadStiffness, text);
     let text = "Radial tread damping per metre of circumference";
     t.push("tread.c", Parameter, real("N.s/m2", Some(c.tread_damping)), B::TreadDamping, text);
+    let text = "Radius with which the tread meets the road's sharp edges: the top corner of each vertical face \
+                taken as a quarter circle of this radius (at most the face's height); 0 = sharp";
+    t.push("tread.edge_radius", Parameter, real("m", Some(c.edge_radius)), B::TreadEdgeRadius, text);
     let points = Kind::Integer { start: c.points as i32, min: 2, max: road_tire::params::MAX_POINTS as i32 };
     let text = "Contact points, evenly spaced over the lower arc from -contact.arc to +contact.arc";
     t.push("contact.points", Parameter, points, B::ContactPoints, text);

@@ -212,6 +212,7 @@ impl RoadTireModel {
         match binding {
             Binding::TreadStiffness => c.tread_stiffness = value,
             Binding::TreadDamping => c.tread_damping = value,
+            Binding::TreadEdgeRadius => c.edge_radius = value,
             Binding::ContactArc => c.arc = value,
             Binding::ContactSubstep => c.substep = value,
             Binding::ContactPoints => c.points = value as usize,
@@ -338,6 +339,7 @@ impl FmuModel for RoadTireModel {
                 Binding::Gravity => self.gravity,
                 Binding::TreadStiffness => self.contact.tread_stiffness,
                 Binding::TreadDamping => self.contact.tread_damping,
+                Binding::TreadEdgeRadius => self.contact.edge_radius,
                 Binding::ContactArc => self.contact.arc,
                 Binding::ContactSubstep => self.contact.substep,
                 Binding::Omega => omega,
@@ -391,9 +393,11 @@ impl FmuModel for RoadTireModel {
                 self.gravity = value;
                 Ok(())
             }
-            b @ (Binding::TreadStiffness | Binding::TreadDamping | Binding::ContactArc | Binding::ContactSubstep) => {
-                self.set_contact(b, value)
-            }
+            b @ (Binding::TreadStiffness
+            | Binding::TreadDamping
+            | Binding::TreadEdgeRadius
+            | Binding::ContactArc
+            | Binding::ContactSubstep) => self.set_contact(b, value),
             b => {
                 let mut hub = self.hub().0;
                 let Some(field) = hub_field(&mut hub, b) else { return Err(format!("{} cannot be set", var.name)) };

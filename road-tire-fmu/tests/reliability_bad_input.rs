@@ -273,3 +273,33 @@ fn a_hub_started_below_the_road_settles_with_finite_forces_and_warns_at_its_firs
     // The ring gives way too: the tread takes the rest.
     assert!(p > 0.5, "contact.penetration = {p}");
 }
+
+#[test]
+fn contact_parameters_out_of_range_are_refused_naming_the_value_and_the_old_value_is_kept() {
+    // In initialization mode, where parameters may be set and read.
+    let fmu = on_the_plank(None, true);
+    let bad: [(&str, f64, &str); 6] = [
+        ("tread.k", 0.0, "finite and > 0"),
+        ("tread.c", -1.0, "finite and >= 0"),
+        ("tread.edge_radius", -0.001, "finite and >= 0"),
+        ("tread.edge_radius", 1e300 * 1e300, "finite and >= 0"),
+        ("contact.arc", 2.0, "finite, > 0 and < pi/2"),
+        ("contact.h", 0.0, "finite and > 0"),
+    ];
+    for (name, value, allowed) in bad {
+        let before = fmu.get_real(name);
+        assert_eq!(fmu.set_real(name, value), ERROR, "{name} = {value} was accepted");
+        let message = last_message();
+        // Infinity is refused by the kit before the model sees it, with its own message.
+        if value.is_finite() {
+            let expected = format!("{name} = {value} is out of range: it must be {allowed}; the value was not set");
+            assert!(message.contains(&expected), "{message}");
+        } else {
+            assert!(message.contains(name) && message.contains("inf"), "{message}");
+        }
+        assert_eq!(fmu.get_real(name).to_bits(), before.to_bits(), "{name}");
+    }
+    // Sharp edges met sharp: 0 is a valid edge radius.
+    assert_eq!(fmu.set_real("tread.edge_radius", 0.0), OK, "{}", last_message());
+    assert_eq!(fmu.get_real("tread.edge_radius"), 0.0);
+}

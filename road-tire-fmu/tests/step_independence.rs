@@ -63,6 +63,6 @@ fn steps_of_1_ms_and_a_quarter_ms_agree_on_a_flat_road() {
 fn steps_of_1_ms_and_a_quarter_ms_agree_over_a_plank() {
     let difference = relative_difference(&road("plank.rdf"));
     eprintln!("plank: {:.3} % of the swing", 100.0 * difference);
-    // Bound over a plank (10 mm, 20 mm long, sharp edges): 2 % of the swing (measured 0.065 %).
+    // Bound over a plank (10 mm, 20 mm long, sharp edges): 2 % of the swing (measured 0.067 %).
     assert!(difference < 0.02, "{difference}");
 }

@@ -7,7 +7,7 @@ import sys
 from conftest import ROOT
 
 
-def test_the_patch_feels_the_obstacles_early_envelops_the_plank_and_the_bevels_push_back_then_forward(tmp_path):
+def test_the_patch_feels_the_obstacles_early_envelops_the_plank_and_the_planks_push_back_then_forward(tmp_path):
     proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "enveloping_run.py"), "--out", str(tmp_path)],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -26,19 +26,21 @@ def test_the_patch_feels_the_obstacles_early_envelops_the_plank_and_the_bevels_p
     plank = s["plank_sharp"]
     assert plank["road_tire_peak_rise_N"] < 0.4 * load, plank
     assert plank["point_contact_peak_rise_N"] > 3 * plank["road_tire_peak_rise_N"], plank
-    # The bevelled plank pushes the hub back while the wheel climbs and forward while it comes
-    # down, at the default 31 points and at 121 (measured means -17.5/+13.9 N and -13.6/+13.0 N;
-    # 0.002 of the load is 6.4 N, half the resolved push; the sharp plank gives -3.7/-1.4 N and
-    # +0.3/-1.2 N). Low-passed (road-tire/tests/enveloping.rs), its most negative value comes
-    # before the plank's centre and its most positive after, and it has that sign over most of
-    # the 0.1 m on either side (measured 0.89 at 31 points, 0.99 and more at 121; the sharp
-    # plank 0.33-0.43).
+    # Both planks push the hub back while the wheel climbs and forward while it comes down, at
+    # the default 31 points and at 121 (measured means: bevelled -13.8/+13.2 N and -11.3/+11.2 N,
+    # sharp, its edges met with the default tread.edge_radius of 5 mm, -17.6/+11.3 N and
+    # -10.6/+10.0 N; 0.002 of the load is 6.4 N, about half the resolved push; edges met sharp
+    # gave -3.7/-1.4 N and +0.3/-1.2 N). Low-passed (road-tire/tests/enveloping.rs), its most
+    # negative value comes before the plank's centre and its most positive after, and it has that
+    # sign over most of the 0.1 m on either side (measured 0.82 and more; edges met sharp
+    # 0.33-0.43).
     centre = start + 0.01
-    for points in [31, 121]:
-        f = s["plank"][f"points_{points}"]
-        assert f["fx_climb_mean_N"] < -0.002 * load < 0.002 * load < f["fx_descent_mean_N"], f
-        assert centre - 0.14 < f["fx_lp_min_at_m"] < centre < f["fx_lp_max_at_m"] < centre + 0.14, f
-        assert f["fx_lp_back_share_climbing"] > 0.75 and f["fx_lp_forward_share_coming_down"] > 0.75, f
+    for name in ["plank", "plank_sharp"]:
+        for points in [31, 121]:
+            f = s[name][f"points_{points}"]
+            assert f["fx_climb_mean_N"] < -0.002 * load < 0.002 * load < f["fx_descent_mean_N"], (name, f)
+            assert centre - 0.14 < f["fx_lp_min_at_m"] < centre < f["fx_lp_max_at_m"] < centre + 0.14, (name, f)
+            assert f["fx_lp_back_share_climbing"] > 0.75 and f["fx_lp_forward_share_coming_down"] > 0.75, (name, f)
     # The step's face pushes the hub back (ISO axle.Fx < 0) by more than a tenth of the load.
     assert s["step"]["road_tire_fx_min_N"] < -0.1 * load, s["step"]
     for f in ["enveloping.csv", "enveloping_plank.png", "enveloping_plank_sharp.png", "enveloping_step.png"]:
