@@ -4,7 +4,8 @@ roads/plank_bevelled.rdf (10 mm high, 20 mm long, 1 m ahead, its edges bevelled 
 BEVEL_EDGE_LENGTH = 5 mm), over the sharp-edged plank of roads/plank.rdf and over a 50 mm step,
 its hub held 16.5 mm below the unloaded radius (about the quarter car's static wheel load), beside
 the point-contact quarter car (systems/quarter-car in libcosim, H = 1e-4 s) over the sharp plank
-and the step at the same speed. The planks are rolled at the default 31 contact points and at 121.
+and the step at the same speed. The planks are rolled at the default 31 contact points and at 121;
+the tire meets sharp edges with its default tread.edge_radius of 5 mm (docs/road.md, "Sharp edges").
 
     .venv/bin/python scripts/enveloping_run.py [--out results/road]
 
@@ -245,7 +246,7 @@ def main(argv=None) -> int:
             ax_x.set_ylabel("axle.Fx low-passed [N]" if plank else "axle.Fx [N]")
             ax_x.set_xlabel("hub travel x [m] (obstacle's leading edge at the dotted line)")
             ax_x.grid(alpha=0.3)
-            what = {"plank": "plank 10 mm x 20 mm, 5 mm bevels", "plank_sharp": "plank 10 mm x 20 mm, sharp edges",
+            what = {"plank": "plank 10 mm x 20 mm, 5 mm bevels", "plank_sharp": "plank 10 mm x 20 mm, sharp edges (met with the 5 mm tread.edge_radius)",
                     "step": "50 mm step"}[name]
             ax_z.set_title(f"Enveloping a {what} at 1 m/s", fontsize=9)
             fig.tight_layout()
