@@ -44,7 +44,8 @@ def test_fmpy_road_snippet():
                        cwd=ROOT, check=True)
     flat, peak = numbers(run_python(snippet("fmpy-road"), ROOT))[:2]
     # 20 mm on the flat road: 4292 N of road force less the ring's 64.1 N weight (docs/road.md,
-    # statics, rounded there to 1 N); the plank adds some 10 % at its peak (measured 13 %).
+    # statics, rounded there to 1 N); the plank adds some 10 % at its peak (measured 9 %, its
+    # edges met with the 5 mm tread.edge_radius).
     assert abs(flat - (4292 - 64.1)) < 10, flat
     assert 1.05 * flat < peak < 1.5 * flat, (flat, peak)
 
