@@ -51,6 +51,9 @@ echo "== main job: the road-mode cleat run through libcosim, beside the point co
 echo "== main job: enveloping: the road-mode tire over a bevelled and a sharp plank and a 50 mm step, beside the point contact"
 .venv/bin/python scripts/enveloping_run.py --out results/road
 
+echo "== main job: flat-road statics of the road-mode tire (force, stiffness and contact length against the load)"
+.venv/bin/python scripts/road_statics.py --out results/road
+
 echo "== main job: the ride study (half car, two road-mode tires; results/ride/)"
 cargo run --release -q -p fmu-build -- --model half-car >/dev/null
 cargo build --release -q -p ref-tire-cli
