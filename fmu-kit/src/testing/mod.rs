@@ -254,6 +254,13 @@ impl<C: Conformance> Fmu<C> {
         unsafe { fmi2SetReal::<Model<C>>(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
+    /// fmi2SetRealInputDerivatives of one input.
+    pub fn set_input_derivative(&self, name: &str, order: i32, value: f64) -> fmi2Status {
+        let r = Self::vr(name);
+        // SAFETY: live component, one element each.
+        unsafe { fmi2SetRealInputDerivatives::<Model<C>>(self.c, &r, 1, &order, &value) }
+    }
+
     pub fn set_integer(&self, name: &str, value: i32) -> fmi2Status {
         let r = Self::vr(name);
         // SAFETY: live component, one element each.
