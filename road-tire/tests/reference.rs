@@ -83,7 +83,13 @@ fn converges_at_first_order_in_the_substep() {
     eprintln!("errors {errors:?}, orders {orders:?}");
     // Order 1 within 0.25 (the first halvings still carry the start-up of the contact).
     assert!(orders.iter().all(|o| (0.75..1.5).contains(o)), "{orders:?}");
-    assert!(errors[0] < 0.05, "{errors:?}");
+    // Measured 0.40 %, 0.20 % and 0.10 % (docs/road.md); twice that is a regression.
+    assert!(errors[0] < 0.008, "{errors:?}");
+    // At the default substep (2.5e-4 s): measured 0.50 %, 1.25 times the 2e-4 s error as first
+    // order makes it; bound twice that.
+    let default = error(&run(base, 0.0), &reference);
+    eprintln!("at the default contact.h = {} s: {default}", base.substep);
+    assert!(default < 0.01 && default > errors[0], "{default} against {errors:?}");
 }
 
 #[test]
@@ -96,6 +102,9 @@ fn converges_as_the_substep_shrinks_and_the_points_grow() {
         .iter()
         .map(|&(points, substep)| error(&run(ContactParameters { points, substep, ..base }, 30.0), &reference))
         .collect();
-    eprintln!("errors {errors:?}");
+    let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    eprintln!("errors {errors:?}, orders {orders:?}");
     assert!(errors.windows(2).all(|e| e[1] < 0.7 * e[0]), "{errors:?}");
+    // Measured 1.86 %, 0.49 % and 0.20 % (docs/road.md): the finest within twice that.
+    assert!(errors[2] < 0.004, "{errors:?}");
 }
