@@ -73,7 +73,7 @@ fn the_patch_feels_a_plank_before_the_wheel_centre_reaches_it_and_envelops_it() 
     assert!(onset > START - reach, "onset at {onset}, reach {reach}");
     // Enveloped: pressing 10 mm into the REF ring at one point (345 kN/m) would add about as
     // much again as the wheel load; spread over the patch the rise is a fifth of it (measured
-    // 0.18). The bounds leave room for the discretization's ripple (31 points, 11 mm apart).
+    // 0.20). The bounds leave room for the discretization's ripple (31 points, 11 mm apart).
     let flat = samples[0].fz;
     let rise = samples.iter().map(|s| s.fz - flat).fold(0.0, f64::max);
     assert!(rise > 0.05 * flat && rise < 0.4 * flat, "rise {rise} on {flat}");

@@ -176,7 +176,8 @@ def test_stable_at_1_ms_within_2_percent_of_the_swing(run, reference, engine):
 
 
 def test_the_coupling_is_second_order_extrapolated_and_first_order_held(run, reference):
-    # The coupling alone: the tire's substep at 1e-5 s (its own error 0.02 %). Extrapolated:
+    # The coupling alone: the tire's substep at 1e-5 s (its own error about 0.04 %, a tenth of its
+    # 0.39 % at 1e-4 s). Extrapolated:
     # 1.534 % at 1 ms, 0.389 % at 0.5 ms, order 1.98. Held (with hub.az_mid still connected):
     # 3.54 % and 1.71 %, order 1.05. Bands 1.7-2.3 and 0.8-1.2: a first-order extrapolation
     # fails the first, a lost hold the second.
