@@ -299,6 +299,10 @@ fn remap_flags(root: &Path, target: &Path) -> Vec<OsString> {
     flags
 }
 
+/// The workspace's code-generation flags (`.cargo/config.toml`, `[build] rustflags`), which cargo
+/// does not apply where CARGO_ENCODED_RUSTFLAGS is set, as it is for the FMU binaries' builds.
+const CODEGEN_FLAGS: [&str; 2] = ["-C", "llvm-args=-align-loops=64"];
+
 /// The rustflags of the environment, `encoded` (CARGO_ENCODED_RUSTFLAGS), else `plain` (RUSTFLAGS),
 /// with `extra` after them, as CARGO_ENCODED_RUSTFLAGS.
 fn encoded_rustflags(encoded: Option<OsString>, plain: Option<OsString>, extra: &[OsString]) -> Result<OsString> {
@@ -324,7 +328,8 @@ fn encoded_rustflags(encoded: Option<OsString>, plain: Option<OsString>, extra: 
 fn build_library(root: &Path, target: &Path, package: &str) -> Result<()> {
     let (zigbuild, path) = cargo_zigbuild(root)?;
     let env = |name| std::env::var_os(name);
-    let rustflags = encoded_rustflags(env("CARGO_ENCODED_RUSTFLAGS"), env("RUSTFLAGS"), &remap_flags(root, target))?;
+    let extra: Vec<OsString> = CODEGEN_FLAGS.iter().map(OsString::from).chain(remap_flags(root, target)).collect();
+    let rustflags = encoded_rustflags(env("CARGO_ENCODED_RUSTFLAGS"), env("RUSTFLAGS"), &extra)?;
     eprintln!("fmu-build: cargo-zigbuild zigbuild --release -p {package} --lib --target {ZIG_TARGET}");
     let mut command = Command::new(&zigbuild);
     command
@@ -474,6 +479,14 @@ mod tests {
     fn params_folder_is_the_sanitized_stem() {
         assert_eq!(params_folder(Path::new("params/195-70R14-identified.json")), "195-70R14-identified");
         assert_eq!(params_folder(Path::new("my tire (2).json")), "my_tire__2_");
+    }
+
+    #[test]
+    fn the_fmu_binaries_get_the_workspace_s_codegen_flags() {
+        // The flags of .cargo/config.toml, which the FMU builds' CARGO_ENCODED_RUSTFLAGS replace.
+        let config = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../.cargo/config.toml")).unwrap();
+        let listed = format!("rustflags = [{}]", CODEGEN_FLAGS.map(|f| format!("\"{f}\"")).join(", "));
+        assert!(config.lines().any(|line| line == listed), "{listed} is not in .cargo/config.toml:\n{config}");
     }
 
     #[test]
