@@ -33,7 +33,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cosim_system as cs  # noqa: E402
-from reftire.fmu import log, read_csv, road_tire_description, write_csv  # noqa: E402
+from reftire.fmu import fmpy_slave, log, read_csv, road_tire_description, write_csv  # noqa: E402
 
 ROOT = cs.ROOT
 RUNNER = ROOT / "scripts" / "cosim_system_run.py"
@@ -104,15 +104,7 @@ def fore_aft(x: np.ndarray, fx: np.ndarray) -> dict[str, float]:
 def road_tire_roll(fmu: Path, road_file: Path, work: Path, points: int | None = None) -> dict[str, np.ndarray]:
     """The road tire FMU through fmpy, hub held at its height, rolling from X0 to X1, at
     `points` contact points (None: the default)."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    unzipped = extract(str(fmu), unzipdir=str(work / "road_tire"))
-    md = read_model_description(unzipped)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName="road_tire")
-    slave.instantiate()
+    slave, vr = fmpy_slave(fmu, work, "road_tire")
     r = road_tire_description().start("ring.r")
     hub = ["hub.x", "hub.z", "hub.vx"]
     slave.setString([vr["road.file"]], [str(road_file)])

@@ -25,7 +25,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
-from reftire.fmu import log, road_tire_description, write_csv  # noqa: E402
+from reftire.fmu import fmpy_slave, log, road_tire_description, write_csv  # noqa: E402
 
 DEFLECTIONS = np.arange(1, 51) * 1e-3  # m: every millimetre from 1 to 50 mm
 LOADS = (4000.0, 10000.0)  # N: the loads the summary reports
@@ -35,15 +35,7 @@ POINTS = (31, 121)  # contact.points: the default, and a finer patch
 def settled(fmu: Path, work: Path, points: int) -> dict[str, np.ndarray]:
     """The settled outputs at each of DEFLECTIONS with `points` contact points, one instance of
     the FMU reset between them."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    unzipped = extract(str(fmu), unzipdir=str(work / "road_tire"))
-    md = read_model_description(unzipped)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName="road_statics")
-    slave.instantiate()
+    slave, vr = fmpy_slave(fmu, work, "road_statics")
     r = road_tire_description().start("ring.r")
     outputs = ["contact.Fz", "axle.Fz", "contact.length", "contact.penetration", "contact.Fx", "contact.x"]
     rows = []

@@ -177,6 +177,20 @@ class Fmu:
         )
 
 
+def fmpy_slave(fmu: Path, work: Path, instance: str):
+    """The FMU unpacked into work/instance and instantiated by fmpy's FMU2Slave: the slave and the
+    value references by name."""
+    from fmpy import extract, read_model_description as fmpy_description
+    from fmpy.fmi2 import FMU2Slave
+
+    unzipped = extract(str(fmu), unzipdir=str(Path(work) / instance))
+    md = fmpy_description(unzipped)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=instance)
+    slave.instantiate()
+    return slave, {v.name: v.valueReference for v in md.modelVariables}
+
+
 # --------------------------------------------------------------------------------------------
 # libcosim (libcosimpy)
 
