@@ -282,7 +282,7 @@ fn contact_parameters_out_of_range_are_refused_naming_the_value_and_the_old_valu
         ("tread.k", 0.0, "finite and > 0"),
         ("tread.c", -1.0, "finite and >= 0"),
         ("tread.edge_radius", -0.001, "finite and >= 0"),
-        ("tread.edge_radius", 1e300 * 1e300, "finite and >= 0"),
+        ("tread.edge_radius", f64::INFINITY, "finite and >= 0"),
         ("contact.arc", 2.0, "finite, > 0 and < pi/2"),
         ("contact.h", 0.0, "finite and > 0"),
     ];

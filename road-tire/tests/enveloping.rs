@@ -121,6 +121,18 @@ fn low_pass(values: &[f64]) -> Vec<f64> {
     average(&average(values))
 }
 
+/// The plank's centre, and the hub's windows with it up to 0.14 m ahead (climbing: within the
+/// reach of the tread, 0.123 m, plus half the plank) and up to 0.14 m behind (coming down).
+const PLANK_CENTRE: f64 = START + 0.01;
+const CLIMB: (f64, f64) = (PLANK_CENTRE - 0.14, PLANK_CENTRE);
+const DESCENT: (f64, f64) = (PLANK_CENTRE, PLANK_CENTRE + 0.14);
+
+/// The mean axle.Fx of the samples with the hub in (lo, hi].
+fn mean_fx(samples: &[Sample], (lo, hi): (f64, f64)) -> f64 {
+    let v: Vec<f64> = samples.iter().filter(|s| s.x > lo && s.x <= hi).map(|s| s.fx).collect();
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
 /// Asserts that axle.Fx of a roll over a plank 20 mm long from START pushes the hub back while
 /// the wheel climbs and forward while it comes down (docs/road.md, "Enveloping").
 fn assert_back_while_climbing_and_forward_coming_down(samples: &[Sample]) {
@@ -128,18 +140,10 @@ fn assert_back_while_climbing_and_forward_coming_down(samples: &[Sample]) {
     let half_patch = 0.5 * samples[0].contact_length;
     let onset = first_rise(samples, 0.02);
     assert!(onset < START - half_patch, "onset at {onset}, half patch {half_patch}");
-    // Climbing: the plank's centre ahead of the hub and within the reach of the tread (0.123 m
-    // plus half the plank); coming down: behind it.
-    let centre = START + 0.01;
-    let (climb, descent) = ((centre - 0.14, centre), (centre, centre + 0.14));
-    let within = |(lo, hi): (f64, f64)| move |s: &&Sample| s.x > lo && s.x <= hi;
-    let mean = |w| {
-        let v: Vec<f64> = samples.iter().filter(within(w)).map(|s| s.fx).collect();
-        v.iter().sum::<f64>() / v.len() as f64
-    };
+    let (centre, climb, descent) = (PLANK_CENTRE, CLIMB, DESCENT);
     // Two thousandths of the load (6.4 N) is about half the push resolved at 121 points and
     // more (docs/road.md: 10-11 N); sharp edges met sharp give -3.7 and -1.4 N.
-    let (back, forward) = (mean(climb), mean(descent));
+    let (back, forward) = (mean_fx(samples, climb), mean_fx(samples, descent));
     assert!(back < -0.002 * flat && forward > 0.002 * flat, "mean axle.Fx {back} climbing, {forward} coming down");
     // Low-passed, the push is back over the patch's approach and forward over its departure:
     // its extremes lie in the two windows, and it has that sign over most of the 0.1 m on either
@@ -180,12 +184,8 @@ fn sharp_edges_met_sharp_give_no_net_fore_aft_push() {
     // edges give -17.6 and +11.3 N.
     let contact = ContactParameters { edge_radius: 0.0, ..Default::default() };
     let samples = roll_with(plank(0.01, 0.02), 1.3, contact);
-    let (flat, centre) = (samples[0].fz, START + 0.01);
-    let mean = |lo: f64, hi: f64| {
-        let v: Vec<f64> = samples.iter().filter(|s| s.x > lo && s.x <= hi).map(|s| s.fx).collect();
-        v.iter().sum::<f64>() / v.len() as f64
-    };
-    let (climbing, descending) = (mean(centre - 0.14, centre), mean(centre, centre + 0.14));
+    let flat = samples[0].fz;
+    let (climbing, descending) = (mean_fx(&samples, CLIMB), mean_fx(&samples, DESCENT));
     assert!(climbing.abs() < 0.002 * flat && descending.abs() < 0.002 * flat, "{climbing}, {descending}");
 }
 

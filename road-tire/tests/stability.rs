@@ -31,23 +31,18 @@ fn plank() -> Road {
 /// the settled axle.Fz of the same tire at the end's position on the flat road.
 fn roll(contact: ContactParameters, h: f64) -> (f64, f64, f64) {
     let r = TireParameters::default().radius;
-    let hub = |x: f64| HubMotion { x, z: r - DEFLECTION, vx: SPEED, ..Default::default() };
     let mut t = tire(contact, plank());
-    t.set_omega(SPEED / r).unwrap();
-    t.set_hub(hub(0.8)).unwrap();
-    t.settle().unwrap();
-    let steps = (0.5 / h).round() as usize;
     let mut largest: f64 = 0.0;
-    for _ in 0..steps {
-        t.step(h).unwrap();
+    let record = |t: &RoadTire<RingPatch, RoadSurface>| {
         let fz = t.ring().ring().axle_load().fz;
         assert!(fz.is_finite(), "{contact:?} at {h}");
         largest = largest.max(fz.abs());
-    }
+    };
+    t.roll_at_fixed_height((r - DEFLECTION, SPEED), (0.8, 5.8), h, record).unwrap();
     let end = t.ring().ring().axle_load().fz;
     let mut settled = tire(contact, Road::flat());
     settled.set_omega(SPEED / r).unwrap();
-    settled.set_hub(hub(5.8)).unwrap();
+    settled.set_hub(HubMotion { x: 5.8, z: r - DEFLECTION, vx: SPEED, ..Default::default() }).unwrap();
     settled.settle().unwrap();
     (largest, end, settled.ring().ring().axle_load().fz)
 }
