@@ -477,3 +477,46 @@ fn instances_in_threads_match_sequential_runs_bitwise() {
     });
     assert_eq!(sequential, parallel);
 }
+
+/// fmi2SetReal of inputs only and fmi2GetReal of scalar outputs only take short paths (an input
+/// written by its slot; the six outputs read by theirs). A call with anything else in it takes the
+/// checked path: it reads the same values, and a refused set keeps none of its values.
+#[test]
+fn short_and_checked_paths_agree() {
+    let fmu = Fmu::new();
+    fmu.initialize();
+    fmu.run(0.0, 1e-4, 20);
+    let short = fmu.get_reals(&SCALAR_OUTPUTS);
+    let mut mixed = SCALAR_OUTPUTS.to_vec();
+    mixed.push("ring.w[1]");
+    let checked = fmu.get_reals(&mixed);
+    assert_eq!(&checked[..SCALAR_OUTPUTS.len()], &short[..]);
+    assert_ne!(short[1], 0.0, "the tire is loaded: {short:?}");
+
+    let inputs = ["contact.Fz", "contact.Fx", "omega", "hub.ax", "hub.az"];
+    let before = fmu.get_reals(&inputs);
+    // A refused value anywhere in the call: nothing of it is set.
+    assert_eq!(fmu.set_reals(&["contact.Fz", "axle.Fz"], &[2e4, 1.0]), ERROR);
+    assert_eq!(fmu.set_reals(&["contact.Fz", "contact.Fx"], &[2e4, f64::NAN]), ERROR);
+    assert_eq!(fmu.get_reals(&inputs), before);
+    // Every input at once on the short path, read back exactly.
+    let values = [1.25e4, -310.0, 150.0, 0.5, -2.0];
+    assert_eq!(fmu.set_reals(&inputs, &values), OK);
+    assert_eq!(fmu.get_reals(&inputs), values);
+    // Inputs set with a parameter in the same call (the checked path) and on their own (the
+    // short path) give the same run.
+    let (checked_set, short_set) = (Fmu::new(), Fmu::new());
+    for fmu in [&checked_set, &short_set] {
+        assert_eq!(fmu.enter_init(), OK);
+    }
+    let with_parameter = ["contact.Fz", "contact.Fx", "damping.zeta"];
+    assert_eq!(checked_set.set_reals(&with_parameter, &[1.25e4, -310.0, 0.05]), OK);
+    assert_eq!(short_set.set_real("damping.zeta", 0.05), OK);
+    assert_eq!(short_set.set_reals(&with_parameter[..2], &[1.25e4, -310.0]), OK);
+    for fmu in [&checked_set, &short_set] {
+        assert_eq!(fmu.exit_init(), OK);
+        fmu.run(0.0, 1e-4, 20);
+    }
+    assert_eq!(checked_set.get_reals(&mixed), short_set.get_reals(&mixed));
+    assert_ne!(checked_set.get_reals(&mixed), fmu.get_reals(&mixed));
+}

@@ -25,12 +25,16 @@ enum RealAccess {
     /// A Real input that the model takes at every finite value ([`FmuModel::may_refuse`] false):
     /// settable in every state the kit lets fmi2SetReal through.
     FreeInput,
+    /// A free input that the model writes by its slot ([`FmuModel::input_slot`]).
+    SlottedInput(u8),
 }
 
 impl RealAccess {
-    fn of<B>(var: &Variable<B>, may_refuse: bool) -> Self {
+    fn of<B>(var: &Variable<B>, may_refuse: bool, slot: Option<u8>) -> Self {
         match (var.kind.fmi_type(), var.causality) {
-            (FmiType::Real, Causality::Input) if !may_refuse => RealAccess::FreeInput,
+            (FmiType::Real, Causality::Input) if !may_refuse => {
+                slot.map_or(RealAccess::FreeInput, RealAccess::SlottedInput)
+            }
             (FmiType::Real, _) => RealAccess::Real,
             _ => RealAccess::NotReal,
         }
@@ -41,7 +45,8 @@ type Var<M> = Variable<<M as FmuModel>::Binding>;
 
 impl<M: FmuModel> Instance<M> {
     pub fn new(logger: Logger, guid: String, model: M) -> Self {
-        let real_access = M::table().iter().map(|var| RealAccess::of(var, M::may_refuse(var))).collect();
+        let access = |var| RealAccess::of(var, M::may_refuse(var), M::input_slot(var));
+        let real_access = M::table().iter().map(access).collect();
         Self { logger, state: Instantiated, model, guid, real_access }
     }
 
@@ -97,7 +102,8 @@ impl<M: FmuModel> Instance<M> {
 
     #[inline]
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> CallResult {
-        if !(step.is_finite() && step > 0.0) {
+        // Finite and > 0 (NaN fails both comparisons).
+        if !(step > 0.0 && step < f64::INFINITY) {
             return Err(bad_step(step));
         }
         if !(communication_point + step).is_finite() {
@@ -192,14 +198,48 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2SetReal. The step's call (finite values of inputs the model never refuses) needs only
     /// those two checks; any other goes through [`Self::set_checked`].
+    #[inline]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        if self.set_slotted_inputs(vrs, values) {
+            return Ok(fmi2Status_fmi2OK);
+        }
+        self.set_reals_in_general(vrs, values)
+    }
+
+    /// fmi2SetReal's shortest path: if every reference is an input with a slot and every value
+    /// is finite, sets them and returns true; otherwise changes nothing and returns false.
+    #[inline(always)]
+    fn set_slotted_inputs(&mut self, vrs: &[u32], values: &[f64]) -> bool {
         let access = &self.real_access;
-        let free =
-            |(&vr, value): (&u32, &f64)| access.get(vr as usize) == Some(&RealAccess::FreeInput) && value.is_finite();
+        let slot = |vr: u32| match access.get(vr as usize) {
+            Some(&RealAccess::SlottedInput(slot)) => Some(slot),
+            _ => None,
+        };
+        if !vrs.iter().zip(values).all(|(&vr, value)| slot(vr).is_some() && value.is_finite()) {
+            return false;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            if let Some(slot) = slot(vr) {
+                self.model.set_input_slot(slot, value);
+            }
+        }
+        true
+    }
+
+    #[inline(never)]
+    fn set_reals_in_general(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        let access = &self.real_access;
+        let free = |(&vr, value): (&u32, &f64)| {
+            matches!(access.get(vr as usize), Some(RealAccess::FreeInput | RealAccess::SlottedInput(_)))
+                && value.is_finite()
+        };
         if vrs.iter().zip(values).all(free) {
             let table = M::table();
             for (&vr, &value) in vrs.iter().zip(values) {
-                M::set_real(&mut self.model, &table[vr as usize], value)?;
+                match self.real_access[vr as usize] {
+                    RealAccess::SlottedInput(slot) => self.model.set_input_slot(slot, value),
+                    _ => M::set_real(&mut self.model, &table[vr as usize], value)?,
+                }
             }
             return Ok(fmi2Status_fmi2OK);
         }
@@ -267,7 +307,14 @@ impl<M: FmuModel> Instance<M> {
     /// Reads Real values: every reference is checked before the model computes any.
     #[inline]
     pub fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        // No allocation: this is on every step's path (the messages are built out of line).
+        if self.model.get_reals_fast(vrs, values) {
+            return Ok(());
+        }
+        self.get_reals_checked(vrs, values)
+    }
+
+    #[inline(never)]
+    fn get_reals_checked(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         for &vr in vrs {
             if self.real_access.get(vr as usize).is_none_or(|&access| access == RealAccess::NotReal) {
                 Self::typed(vr, FmiType::Real)?;

@@ -60,6 +60,14 @@ pub trait FmuModel: Clone + Sized + 'static {
 
     /// Real values of `vrs`, each a known Real variable.
     fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String>;
+    /// fmi2GetReal's fast path, tried before the kit checks the references: writes `values` and
+    /// returns true only if every reference is a Real that the model reads here without a
+    /// refusal. On false the kit checks the references and calls [`Self::get_reals`], which
+    /// writes every value again. The default has no fast path.
+    #[inline]
+    fn get_reals_fast(&self, _vrs: &[u32], _values: &mut [f64]) -> bool {
+        false
+    }
     /// The value of an Integer variable (`None`: the model has none there).
     fn get_integer(&self, var: &Variable<Self::Binding>) -> Option<i32>;
     /// The value of a Boolean variable.
@@ -87,6 +95,14 @@ pub trait FmuModel: Clone + Sized + 'static {
     fn may_refuse(_var: &Variable<Self::Binding>) -> bool {
         true
     }
+
+    /// fmi2SetReal's fast path: the slot of a Real input that [`Self::set_input_slot`] writes,
+    /// for an input that [`Self::may_refuse`] says is never refused. The default has none.
+    fn input_slot(_var: &Variable<Self::Binding>) -> Option<u8> {
+        None
+    }
+    /// Sets the input of `slot` (from [`Self::input_slot`]) to a finite value; never refused.
+    fn set_input_slot(&mut self, _slot: u8, _value: f64) {}
 
     fn save_settable(&self) -> Self::Settable;
     fn restore_settable(&mut self, saved: Self::Settable);

@@ -93,6 +93,11 @@ pub enum Input {
     HubAz,
 }
 
+impl Input {
+    /// Every input, in the order of the fields of [`Inputs`].
+    pub const ALL: [Input; 5] = [Input::Omega, Input::ContactFz, Input::ContactFx, Input::HubAx, Input::HubAz];
+}
+
 /// What the next step is driven by: the inputs, their rates (first-order hold) and gravity.
 /// Every value is finite. Gravity is not folded into `inputs`: hub.az is kept as set, and
 /// [`Self::felt`] adds gravity where the ring feels it.
@@ -200,7 +205,10 @@ impl StepInputs {
     /// True if a rate is set (a step ramps the inputs).
     #[inline]
     pub(crate) fn ramped(&self) -> bool {
-        self.input_rates != Inputs::default()
+        // Some rate is neither +0 nor -0 (every rate is finite): the bits but the sign, at once.
+        let r = &self.input_rates;
+        let bits = r.omega.to_bits() | r.contact_fz.to_bits() | r.contact_fx.to_bits() | r.hub_ax.to_bits();
+        (bits | r.hub_az.to_bits()) << 1 != 0
     }
 
     /// Sets gravity [m/s^2] (downward). Rejected if it is not finite.

@@ -50,10 +50,14 @@ fn scalar_output_slots() -> &'static [u8] {
 fn scalar_reals(tire: &RingTire, vrs: &[u32], values: &mut [f64]) -> bool {
     let (axle, contact, slots) = (tire.axle_load(), tire.contact_deformation(), scalar_output_slots());
     let scalars = SCALAR_OUTPUTS.map(|(_, read)| read(&axle, &contact));
+    // x * 0 is 0 for finite x and NaN otherwise: one branch for the six.
+    if scalars.iter().fold(0.0, |sum, &x| sum + x * 0.0) != 0.0 {
+        return false;
+    }
     for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
         match slots.get(vr as usize).and_then(|&slot| scalars.get(slot as usize)) {
-            Some(&scalar) if scalar.is_finite() => *value = scalar,
-            _ => return false,
+            Some(&scalar) => *value = scalar,
+            None => return false,
         }
     }
     true
@@ -408,10 +412,14 @@ impl FmuModel for TireModel {
 
     fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         match &self.core {
-            Core::Running(tire) if scalar_reals(tire, vrs, values) => Ok(()),
             Core::Running(tire) => self.reals(Some(tire), vrs, values),
             Core::Pending(_) => self.reals_before_initialization(vrs, values),
         }
+    }
+
+    #[inline]
+    fn get_reals_fast(&self, vrs: &[u32], values: &mut [f64]) -> bool {
+        matches!(&self.core, Core::Running(tire) if scalar_reals(tire, vrs, values))
     }
 
     fn get_integer(&self, var: &Variable) -> Option<i32> {
@@ -457,6 +465,19 @@ impl FmuModel for TireModel {
             _ => return Err(var.not_of_type("Boolean")),
         }
         Ok(())
+    }
+
+    fn input_slot(var: &Variable) -> Option<u8> {
+        input_of(var.binding).and_then(|input| Input::ALL.iter().position(|&i| i == input)).map(|slot| slot as u8)
+    }
+
+    #[inline]
+    fn set_input_slot(&mut self, slot: u8, value: f64) {
+        if let Some(&input) = Input::ALL.get(slot as usize) {
+            // The kit passes only finite values, which the core never refuses.
+            let refused = self.step_inputs_mut().set(input, value).is_err();
+            debug_assert!(!refused, "input slot {slot}: {value} refused");
+        }
     }
 
     /// A rate of omega is kept but not applied: Omega is held per step (Omega-dot neglected).
