@@ -581,14 +581,16 @@ struct OutputBlock {
     w_y: Lane,
     dw: [Lane; 4],
     r_weight: Lane,
-    /// [`OutputTable::rates`] of the block's modes: re and im of alpha_p, then of alpha_r.
-    rates: [Lane; 4],
 }
 
 /// The weights of the contact-point outputs at one ring speed.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct OutputTable {
     blocks: Vec<OutputBlock>,
+    /// [`Self::rates`] of each block's modes, lane by lane: re and im of alpha_p, then of
+    /// alpha_r. Apart from `blocks`, which the step reads, so that the step's stream of weights
+    /// carries no bytes it does not use.
+    rate_blocks: Vec<[Lane; 4]>,
     /// Per mode, (alpha_p, alpha_r) with dy/dt + i n Omega y = alpha_p p + alpha_r r on the held
     /// (p, r): the rate of the fixed-frame field, for the outputs away from the contact point.
     rates: Vec<[C; 2]>,
@@ -596,7 +598,12 @@ pub(crate) struct OutputTable {
 
 impl OutputTable {
     pub fn zeros(modes: usize) -> Self {
-        Self { blocks: vec![OutputBlock::default(); block_count(modes)], rates: vec![[C::new(0.0, 0.0); 2]; modes] }
+        let blocks = block_count(modes);
+        Self {
+            blocks: vec![OutputBlock::default(); blocks],
+            rate_blocks: vec![[Lane::default(); 4]; blocks],
+            rates: vec![[C::new(0.0, 0.0); 2]; modes],
+        }
     }
 
     /// Mode n with dz/dt = rate_y z + rate_y_dot z' (row 0 of its generator) at ring speed
@@ -625,7 +632,8 @@ impl OutputTable {
             None => [rate, rate_y_dot],
         };
         let [alpha_p, alpha_r] = self.rates[n];
-        for (lane, value) in block.rates.iter_mut().zip([alpha_p.re, alpha_p.im, alpha_r.re, alpha_r.im]) {
+        let rate_block = &mut self.rate_blocks[n / LANES];
+        for (lane, value) in rate_block.iter_mut().zip([alpha_p.re, alpha_p.im, alpha_r.re, alpha_r.im]) {
             lane.set(k, value);
         }
     }
@@ -836,6 +844,12 @@ impl<V: Vector> Accumulators<V> {
         self.w.store(&mut lanes[0], 0);
         self.v.store(&mut lanes[1], 0);
         self.dw.store(&mut lanes[2], 0);
+        if V::PARTS == 2 {
+            // Two-lane accumulators (the rest of each lane is zero): summed in line, as
+            // lane_sums would, to the sign of a zero.
+            let sum = |x: &Lane| x.0[0] + x.0[1];
+            return (sum(&lanes[0]), sum(&lanes[1]), sum(&lanes[2]));
+        }
         lane_sums(&lanes)
     }
 }
@@ -895,7 +909,7 @@ fn add_complex_input<V: Vector>(s: &mut Block<V>, column: &InputColumn, (re, im)
 
 /// One step of every mode from `state` into `next`, with the contact-point outputs of `next`.
 /// If `finite` is false, `next` holds a non-finite value and must not be used.
-#[inline]
+#[inline(always)]
 pub(crate) fn advance(
     kernel: KernelVariant,
     state: &ModalState,
@@ -909,6 +923,9 @@ pub(crate) fn advance(
     }
 }
 
+// Inlined into the step (as the kernel was before it had a wide variant): no call, and the
+// tables' pointers stay in registers.
+#[inline(always)]
 fn advance_baseline(
     state: &ModalState,
     next: &mut ModalState,
@@ -985,11 +1002,24 @@ fn step_block<V: Vector, const DIAGONAL: bool, const RAMP: bool>(
     ramp: &RampBlock,
     loads: &StepLoads,
 ) -> Block<V> {
+    step_block_at::<V, DIAGONAL, RAMP>((s, part), step, ramp, loads, 2)
+}
+
+/// [`step_block`], with mu_2 of a diagonal update at `transition[mu_2]` (2 in a diagonal
+/// block, 6 (T11) for eigencoordinate lanes of a block that is not: its T01 and T10 are zero).
+#[inline(always)]
+fn step_block_at<V: Vector, const DIAGONAL: bool, const RAMP: bool>(
+    (s, part): (&StateBlock, usize),
+    step: &StepBlock,
+    ramp: &RampBlock,
+    loads: &StepLoads,
+    mu_2: usize,
+) -> Block<V> {
     let t = |k: usize| V::load(&step.transition[k], part);
     let s = Block::<V>::load(s, part);
     let mut n = if DIAGONAL {
         let (p_re, p_im) = cmul(t(0), t(1), s.p_re, s.p_im);
-        let (r_re, r_im) = cmul(t(2), t(3), s.r_re, s.r_im);
+        let (r_re, r_im) = cmul(t(mu_2), t(mu_2 + 1), s.r_re, s.r_im);
         Block { p_re, p_im, r_re, r_im }
     } else {
         let (p_re, p_im) = cmul_add(cmul(t(0), t(1), s.p_re, s.p_im), t(2), t(3), s.r_re, s.r_im);
@@ -1042,15 +1072,25 @@ fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
         };
     }
     let mut sums = Accumulators::<V>::zero();
+    // Modes 2 and 3 of block 0 are both in eigencoordinates or both not (Basis::assign).
+    let upper_half_diagonal = V::PARTS == 2 && basis.modes.get(2).is_some_and(Option::is_some);
     for_each_part!(V, second_part_used::<V>(state.modes, 0), |part| {
-        // Block 0: modes 0 and 1 held as (y, y'), with the hub load.
-        let mut first =
-            with_points!(step_block::<V, false, RAMP>((&old[0], part), &steps[0], &ramps[0], loads), 0, part);
-        if part == 0 {
-            add_hub_load(&mut first, table, loads, RAMP);
+        // Block 0: modes 0 and 1 held as (y, y'), with the hub load; in two halves, modes 2 and
+        // 3 with the diagonal update where they are in eigencoordinates (to the sign of a zero).
+        if part == 1 && upper_half_diagonal {
+            let step = step_block_at::<V, true, RAMP>((&old[0], part), &steps[0], &ramps[0], loads, 6);
+            let upper = with_points!(step, 0, part);
+            sums.add::<true>(&upper, &weights[0], part);
+            upper.store(&mut new[0], part);
+        } else {
+            let mut first =
+                with_points!(step_block::<V, false, RAMP>((&old[0], part), &steps[0], &ramps[0], loads), 0, part);
+            if part == 0 {
+                add_hub_load(&mut first, table, loads, RAMP);
+            }
+            sums.add::<false>(&first, &weights[0], part);
+            first.store(&mut new[0], part);
         }
-        sums.add::<false>(&first, &weights[0], part);
-        first.store(&mut new[0], part);
     });
     for b in 1..count {
         if diagonal[b] {
@@ -1070,7 +1110,8 @@ fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
         }
     }
     let (w, v, dw) = sums.total();
-    StepSums { w, v, dw, finite: w.is_finite() && v.is_finite() && dw.is_finite() }
+    // x * 0 is 0 for finite x and NaN otherwise: one branch for the three.
+    StepSums { w, v, dw, finite: w * 0.0 + v * 0.0 + dw * 0.0 == 0.0 }
 }
 
 /// The hub-acceleration load on mode n = 1 (lane 1 of block 0, in part 0).
@@ -1303,7 +1344,7 @@ fn deformations_tabled_any<V: Vector, const RATES: bool>(
     let mut order = V::load(&Lane([0.0, -1.0, -2.0, -3.0]), 0);
     let four = V::splat(LANES as f64);
     weights.blocks.clear();
-    for (s, o) in state.blocks.iter().zip(&outputs.blocks) {
+    for ((s, o), rates) in state.blocks.iter().zip(&outputs.blocks).zip(&outputs.rate_blocks) {
         let (p_re, p_im) = (V::load(&s.p_re, 0), V::load(&s.p_im, 0));
         let (r_re, r_im) = (V::load(&s.r_re, 0), V::load(&s.r_im, 0));
         // y = p + r in eigencoordinates (r_weight 1), else p; D = alpha_p p + alpha_r r.
@@ -1313,8 +1354,8 @@ fn deformations_tabled_any<V: Vector, const RATES: bool>(
         (order * y_im).store(&mut lanes[0], 0);
         (order * y_re).store(&mut lanes[1], 0);
         if RATES {
-            let (ap_re, ap_im) = (V::load(&o.rates[0], 0), V::load(&o.rates[1], 0));
-            let (ar_re, ar_im) = (V::load(&o.rates[2], 0), V::load(&o.rates[3], 0));
+            let (ap_re, ap_im) = (V::load(&rates[0], 0), V::load(&rates[1], 0));
+            let (ar_re, ar_im) = (V::load(&rates[2], 0), V::load(&rates[3], 0));
             let d_re = (ap_re * p_re - ap_im * p_im) + (ar_re * r_re - ar_im * r_im);
             let d_im = (ap_re * p_im + ap_im * p_re) + (ar_re * r_im + ar_im * r_re);
             (order * d_im).store(&mut lanes[2], 0);

@@ -750,7 +750,8 @@ impl RingTire {
     /// into the step, so that its result is not passed through memory.
     #[inline(always)]
     fn advance_next(&mut self, time: f64, h: f64, tabled: Option<&AngleHarmonics>) -> Result<Advanced, TireError> {
-        if !(h.is_finite() && h > 0.0) {
+        // Finite and > 0 (NaN fails both comparisons), in two comparisons.
+        if !(h > 0.0 && h < f64::INFINITY) {
             return Err(TireError::InvalidStep(h));
         }
         // Inputs held over the step (no rates: the common case) need no second set of loads.
@@ -789,8 +790,8 @@ impl RingTire {
             StepLoads { tangential: start.tangential, radial: start.radial, hub, ..Default::default() }
         };
         let tables = (&self.steps, &self.output_weights, &self.basis);
-        let sums = match at_contact {
-            None => advance(self.kernel, &self.state, &mut self.next, tables, &loads),
+        let (loads, away) = match at_contact {
+            None => (loads, false),
             Some((pair, away)) => {
                 let loads = StepLoads {
                     tangential: loads.tangential + pair[0],
@@ -799,14 +800,13 @@ impl RingTire {
                     radial_change: loads.radial_change + pair[3],
                     ..loads
                 };
-                match away {
-                    false => advance(self.kernel, &self.state, &mut self.next, tables, &loads),
-                    true => {
-                        let points = &self.point_modal_loads;
-                        advance_loaded(self.kernel, &self.state, &mut self.next, tables, &loads, points)
-                    }
-                }
+                (loads, away)
             }
+        };
+        let sums = if away {
+            advance_loaded(self.kernel, &self.state, &mut self.next, tables, &loads, &self.point_modal_loads)
+        } else {
+            advance(self.kernel, &self.state, &mut self.next, tables, &loads)
         };
         let refused = if sums.finite {
             // The contact sums are finite; the axle load is checked here.
