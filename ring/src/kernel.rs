@@ -1190,6 +1190,7 @@ pub(crate) fn radial_displacements(
     }
 }
 
+// The baseline's form: a complex number fills one SSE2 register.
 #[inline(always)]
 fn radial_displacements_any(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
     for (rotors, out) in rotors.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
@@ -1202,6 +1203,41 @@ fn radial_displacements_any(state: &ModalState, basis: &Basis, rotors: &[C], out
         }
         for ((w, sum), rotor) in out.iter_mut().zip(sums).zip(rotors) {
             *w = -(sum * rotor).im;
+        }
+    }
+}
+
+// The wide clone's form: the real and imaginary parts of the sums and rotors in separate
+// lanes, so that AVX2 takes four angles a vector without shuffles (the baseline's form costs
+// the wide clone 1.35x the baseline's time at N = 500; this form would spill SSE2's 16
+// registers). The operations are those of `C`'s `*` and `+` in the same order: the result
+// equals the baseline's, and `radial_displacement`'s, to the bit.
+#[inline(always)]
+fn radial_displacements_split(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
+    const HALF: usize = PROFILE_CHUNK / 2;
+    let halves = |x: [f64; PROFILE_CHUNK]| {
+        [wide::f64x4::from([x[0], x[1], x[2], x[3]]), wide::f64x4::from([x[4], x[5], x[6], x[7]])]
+    };
+    for (rotors, out) in rotors.chunks(PROFILE_CHUNK).zip(out.chunks_mut(PROFILE_CHUNK)) {
+        let (mut rotor_re, mut rotor_im) = ([0.0; PROFILE_CHUNK], [0.0; PROFILE_CHUNK]);
+        for (k, rotor) in rotors.iter().enumerate() {
+            (rotor_re[k], rotor_im[k]) = (rotor.re, rotor.im);
+        }
+        let (rotor_re, rotor_im) = (halves(rotor_re), halves(rotor_im));
+        let (mut re, mut im) = ([wide::f64x4::splat(0.0); 2], [wide::f64x4::splat(0.0); 2]);
+        for n in (1..state.len()).rev() {
+            let coefficient = state.y(n, basis) * n as f64;
+            let (c_re, c_im) = (wide::f64x4::splat(coefficient.re), wide::f64x4::splat(coefficient.im));
+            for h in 0..2 {
+                let (a, b) = (re[h], im[h]);
+                re[h] = (a * rotor_re[h] - b * rotor_im[h]) + c_re;
+                im[h] = (a * rotor_im[h] + b * rotor_re[h]) + c_im;
+            }
+        }
+        let w = |h: usize| (re[h] * rotor_im[h] + im[h] * rotor_re[h]).to_array();
+        let (low, high) = (w(0), w(1));
+        for (k, w) in out.iter_mut().enumerate().take(rotors.len()) {
+            *w = -if k < HALF { low[k] } else { high[k - HALF] };
         }
     }
 }
@@ -1556,7 +1592,7 @@ mod v3 {
 
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn radial_displacements_wide(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
-        radial_displacements_any(state, basis, rotors, out)
+        radial_displacements_split(state, basis, rotors, out)
     }
 
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
