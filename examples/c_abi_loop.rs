@@ -9,17 +9,16 @@
 //!
 //! Prints the kernel variant (REF_TIRE_KERNEL, docs/performance.md) and the last outputs.
 
+mod loop_common;
+
+use clap::Parser;
 use fmi_sys::fmi2::*;
+use loop_common::{LOAD_COUNT, LoopArgs, cycled_loads};
 use ref_tire::fmi::exports::*;
 use ref_tire::variables::variables;
 
 fn main() {
-    let mut args = std::env::args().skip(1);
-    let mut number = |name: &str, default: usize| match args.next() {
-        None => default,
-        Some(text) => text.parse().unwrap_or_else(|_| panic!("{name}: '{text}' is not a whole number")),
-    };
-    let (modes, steps) = (number("modes", 30), number("steps", 100_000));
+    let LoopArgs { modes, steps } = LoopArgs::parse();
     let modes = i32::try_from(modes).expect("modes: too large");
     let selection = ref_ring::kernel_selection();
     eprintln!("kernel: {:?} ({})", selection.variant, selection.reason);
@@ -35,9 +34,7 @@ fn main() {
     };
     let guid = std::ffi::CString::new(ref_tire::model_description::guid()).unwrap();
     let mut values = [0.0; 6];
-    // 1024 loads around the paper's 10 kN, cycled through (computed ahead, out of the profile).
-    let loads: Vec<[f64; 2]> =
-        (0..1024).map(|k| [1e4 + 2e3 * (0.37 * k as f64).sin(), 5e2 * (0.11 * k as f64).cos()]).collect();
+    let loads = cycled_loads();
     // SAFETY: valid strings, callbacks that outlive the instance, value references from the table,
     // arrays of the stated lengths; the instance is freed at the end.
     unsafe {
@@ -58,7 +55,7 @@ fn main() {
         fmi2ExitInitializationMode(fmu);
         let h = 1e-4;
         for k in 0..steps {
-            let load = loads[k % 1024];
+            let load = loads[k % LOAD_COUNT];
             let ok = fmi2Status_fmi2OK;
             assert_eq!(fmi2SetReal(fmu, inputs.as_ptr(), 2, load.as_ptr()), ok);
             assert_eq!(fmi2DoStep(fmu, k as f64 * h, h, 1), ok);
