@@ -236,10 +236,7 @@ impl<M: FmuModel> Instance<M> {
         if vrs.iter().zip(values).all(free) {
             let table = M::table();
             for (&vr, &value) in vrs.iter().zip(values) {
-                match self.real_access[vr as usize] {
-                    RealAccess::SlottedInput(slot) => self.model.set_input_slot(slot, value),
-                    _ => M::set_real(&mut self.model, &table[vr as usize], value)?,
-                }
+                M::set_real(&mut self.model, &table[vr as usize], value)?;
             }
             return Ok(fmi2Status_fmi2OK);
         }

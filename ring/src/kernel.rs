@@ -1208,10 +1208,10 @@ fn radial_displacements_any(state: &ModalState, basis: &Basis, rotors: &[C], out
 }
 
 // The wide clone's form: the real and imaginary parts of the sums and rotors in separate
-// lanes, so that AVX2 takes four angles a vector without shuffles (the baseline's form costs
-// the wide clone 1.35x the baseline's time at N = 500; this form would spill SSE2's 16
-// registers). The operations are those of `C`'s `*` and `+` in the same order: the result
-// equals the baseline's, and `radial_displacement`'s, to the bit.
+// lanes, so that no shuffles enter the Horner chains (in the baseline's form LLVM shuffles
+// them in the clone, which then takes 1.35x the baseline's time at N = 500; in the baseline
+// build this form is slower than that one). The operations are those of `C`'s `*` and `+` in
+// the same order: the result equals the baseline's, and `radial_displacement`'s, to the bit.
 #[inline(always)]
 fn radial_displacements_split(state: &ModalState, basis: &Basis, rotors: &[C], out: &mut [f64]) {
     const HALF: usize = PROFILE_CHUNK / 2;
