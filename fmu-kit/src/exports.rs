@@ -67,9 +67,15 @@ fn guard<M: FmuModel>(
     if !allowed.contains(state) {
         return refuse_in_state(&component.instance.logger, function, state);
     }
-    match catch_unwind(AssertUnwindSafe(|| body(component))) {
-        Ok(Ok(status)) => status,
-        Ok(Err(message)) => refuse(&component.instance.logger, function, &message),
+    // The closure returns the status alone: catch_unwind passes its result through memory, and a
+    // CallResult there is written in 4-byte and read in 8-byte pieces (a store-to-load forward
+    // that fails, some 10 cycles on every call).
+    let run = || match body(component) {
+        Ok(status) => status,
+        Err(message) => refuse(&component.instance.logger, function, &message),
+    };
+    match catch_unwind(AssertUnwindSafe(run)) {
+        Ok(status) => status,
         Err(_) => internal_error(&mut component.instance, function),
     }
 }
