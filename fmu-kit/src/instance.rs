@@ -43,6 +43,9 @@ impl RealAccess {
 
 type Var<M> = Variable<<M as FmuModel>::Binding>;
 
+/// The most values an fmi2SetReal takes by the shortest path (a step's inputs are a few).
+const SHORT_SET: usize = 8;
+
 impl<M: FmuModel> Instance<M> {
     pub fn new(logger: Logger, guid: String, model: M) -> Self {
         let access = |var| RealAccess::of(var, M::may_refuse(var), M::input_slot(var));
@@ -102,16 +105,17 @@ impl<M: FmuModel> Instance<M> {
 
     #[inline]
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> CallResult {
-        // Finite and > 0 (NaN fails both comparisons).
-        if !(step > 0.0 && step < f64::INFINITY) {
-            return Err(bad_step(step));
-        }
-        if !(communication_point + step).is_finite() {
-            return Err(bad_step_end(communication_point, step));
+        // One test on the path: step > 0, and the step, its start and its end finite (x * 0 is 0
+        // only for finite x; NaN fails every comparison).
+        let end = communication_point + step;
+        if !((step > 0.0) & (communication_point * 0.0 + end * 0.0 == 0.0)) {
+            return Err(bad_step_values(communication_point, step));
         }
         let time = self.model.time();
-        let tolerance = 1e-9 * time.abs().max(communication_point.abs()) + 1e-6 * step;
-        if !communication_point.is_finite() || (communication_point - time).abs() > tolerance {
+        // Both finite here: the larger magnitude by one comparison (f64::max handles NaN too).
+        let (time_size, point_size) = (time.abs(), communication_point.abs());
+        let tolerance = 1e-9 * if time_size > point_size { time_size } else { point_size } + 1e-6 * step;
+        if (communication_point - time).abs() > tolerance {
             return Err(time_mismatch(communication_point, time));
         }
         self.model.do_step(communication_point, step, &self.logger)
@@ -207,21 +211,23 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// fmi2SetReal's shortest path: if every reference is an input with a slot and every value
-    /// is finite, sets them and returns true; otherwise changes nothing and returns false.
+    /// is finite (and there are at most [`SHORT_SET`] of them), sets them and returns true;
+    /// otherwise changes nothing and returns false.
     #[inline(always)]
     fn set_slotted_inputs(&mut self, vrs: &[u32], values: &[f64]) -> bool {
-        let access = &self.real_access;
-        let slot = |vr: u32| match access.get(vr as usize) {
-            Some(&RealAccess::SlottedInput(slot)) => Some(slot),
-            _ => None,
-        };
-        if !vrs.iter().zip(values).all(|(&vr, value)| slot(vr).is_some() && value.is_finite()) {
+        if vrs.len() > SHORT_SET {
             return false;
         }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            if let Some(slot) = slot(vr) {
-                self.model.set_input_slot(slot, value);
+        // The slots found by the check, so that the sets look nothing up again.
+        let mut slots = [0; SHORT_SET];
+        for ((&vr, value), slot) in vrs.iter().zip(values).zip(&mut slots) {
+            match self.real_access.get(vr as usize) {
+                Some(&RealAccess::SlottedInput(found)) if value.is_finite() => *slot = found,
+                _ => return false,
             }
+        }
+        for (&slot, &value) in slots.iter().zip(values) {
+            self.model.set_input_slot(slot, value);
         }
         true
     }
@@ -366,6 +372,12 @@ fn not_settable<B>(var: &Variable<B>, value: impl std::fmt::Display) -> String {
 #[cold]
 fn not_finite<B>(var: &Variable<B>, value: f64) -> String {
     format!("{} = {value} is not finite; the value was not set", var.name)
+}
+
+/// The message of a refused step, as the checks would give it one by one.
+#[cold]
+fn bad_step_values(communication_point: f64, step: f64) -> String {
+    if !(step > 0.0 && step < f64::INFINITY) { bad_step(step) } else { bad_step_end(communication_point, step) }
 }
 
 #[cold]
