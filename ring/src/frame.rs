@@ -17,18 +17,23 @@ use super::tire::TireError;
 use num_complex::Complex64;
 
 /// The inputs of a step, in ISO 8855.
+///
+/// The fields set together (the contact forces, the hub accelerations) are not next to each
+/// other in memory: the step then reads each as fmi2SetReal wrote it, with its own load, not
+/// with a wider load over two that would wait for both stores to retire (a store-to-load
+/// forward that fails). FMU states name the fields, so the order is free.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
-    /// Wheel spin [rad/s], positive = rolling forward.
-    pub omega: f64,
     /// Radial contact force at the contact point [N], positive when the road pushes the tread
     /// toward the hub.
     pub contact_fz: f64,
+    /// Hub acceleration, forward [m/s^2].
+    pub hub_ax: f64,
+    /// Wheel spin [rad/s], positive = rolling forward.
+    pub omega: f64,
     /// Tangential contact force at the contact point [N], along the ring's tangent, positive
     /// pointing forward (+x when the contact angle is 0).
     pub contact_fx: f64,
-    /// Hub acceleration, forward [m/s^2].
-    pub hub_ax: f64,
     /// Hub acceleration, upward [m/s^2].
     pub hub_az: f64,
 }
@@ -94,7 +99,7 @@ pub enum Input {
 }
 
 impl Input {
-    /// Every input, in the order of the fields of [`Inputs`].
+    /// Every input, in the order of the FMU's variables.
     pub const ALL: [Input; 5] = [Input::Omega, Input::ContactFz, Input::ContactFx, Input::HubAx, Input::HubAz];
 }
 
@@ -224,7 +229,8 @@ impl StepInputs {
     #[inline]
     pub(crate) fn felt(&self, inputs: &Inputs) -> Result<Inputs, TireError> {
         let hub_az = inputs.hub_az + self.gravity;
-        if !hub_az.is_finite() {
+        // x * 0 is 0 for finite x and NaN otherwise (shorter than is_finite's test of the bits).
+        if hub_az * 0.0 != 0.0 {
             return Err(TireError::GravityOverflow { hub_az: inputs.hub_az, gravity: self.gravity });
         }
         Ok(Inputs { hub_az, ..*inputs })

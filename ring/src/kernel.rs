@@ -443,6 +443,14 @@ impl ModalState {
         b.r_im.set(k, r.im);
     }
 
+    /// (y, y') of modes n = 0 and 1, read from block 0 with no basis to apply: they are
+    /// always held as (y, y') ([`Basis::assign`]).
+    #[inline(always)]
+    pub fn hub_modes(&self) -> [(C, C); 2] {
+        let b = &self.blocks[0];
+        [0, 1].map(|k| (C::new(b.p_re.get(k), b.p_im.get(k)), C::new(b.r_re.get(k), b.r_im.get(k))))
+    }
+
     /// (y, y') of mode n.
     pub fn get(&self, n: usize, basis: &Basis) -> (C, C) {
         let (p, r) = self.held(n);
@@ -920,7 +928,18 @@ pub(crate) fn advance(
     loads: &StepLoads,
 ) -> StepSums {
     match kernel {
-        KernelVariant::Wide if state.blocks.len() > 1 => v3::advance_wide(state, next, tables, loads),
+        KernelVariant::Wide if state.blocks.len() > 1 => {
+            let l = loads;
+            v3::advance_wide(
+                state,
+                next,
+                tables,
+                (l.tangential, l.radial),
+                (l.tangential_change, l.radial_change),
+                (l.hub.re, l.hub.im),
+                (l.hub_change.re, l.hub_change.im),
+            )
+        }
         _ => advance_baseline(state, next, tables, loads),
     }
 }
@@ -1564,14 +1583,29 @@ mod v3 {
         add_tabled_points::<Fused>(blocks, table, points)
     }
 
+    /// The loads come in registers, each on its own: the kernel's vector loads of a StepLoads
+    /// the step has just stored in 16-byte pieces would wait for both stores to retire (a
+    /// store-to-load forward that fails, at the start of every step).
+    #[allow(clippy::too_many_arguments, reason = "the loads, one register each")]
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
     pub(super) fn advance_wide(
         state: &ModalState,
         next: &mut ModalState,
         tables: (&StepTable, &OutputTable, &Basis),
-        loads: &StepLoads,
+        (tangential, radial): (f64, f64),
+        (tangential_change, radial_change): (f64, f64),
+        (hub_re, hub_im): (f64, f64),
+        (hub_change_re, hub_change_im): (f64, f64),
     ) -> StepSums {
-        advance_any::<Fused>(state, next, tables, loads)
+        let loads = StepLoads {
+            tangential,
+            radial,
+            tangential_change,
+            radial_change,
+            hub: C::new(hub_re, hub_im),
+            hub_change: C::new(hub_change_re, hub_change_im),
+        };
+        advance_any::<Fused>(state, next, tables, &loads)
     }
 
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]

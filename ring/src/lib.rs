@@ -30,5 +30,6 @@ pub use params::{Damping, MAX_MODES, ParameterError, TireParameters};
 pub use propagator::PropagatorKind;
 pub use spec::{Access, PARAMETERS, Parameter, ParameterSpec, Range};
 pub use tire::{
-    AngleHarmonics, ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, TireError,
+    AngleHarmonics, ContactDeformation, DynamicState, Influence, ModeState, PointLoad, RingTire, ScalarOutput,
+    TireError,
 };

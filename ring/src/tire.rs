@@ -14,6 +14,7 @@ use nalgebra::Vector2;
 use num_complex::Complex64;
 use std::f64::consts::{PI, TAU};
 use std::fmt;
+use std::hint::cold_path;
 
 type C = Complex64;
 const I: C = C::new(0.0, 1.0);
@@ -38,6 +39,34 @@ pub struct ContactDeformation {
     /// d/dt of `w`, the time derivative of the displacement state for both propagators. (The
     /// perturbation propagator's own rate state differs from it by O(zeta); see docs/model.md.)
     pub dw: f64,
+}
+
+/// One scalar output of a state: an index into [`RingTire::scalar_outputs`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ScalarOutput {
+    AxleFx,
+    AxleFz,
+    AxleMy,
+    ContactW,
+    ContactV,
+    ContactDw,
+}
+
+impl ScalarOutput {
+    /// Every scalar output, in the order of [`RingTire::scalar_outputs`].
+    pub const ALL: [ScalarOutput; 6] = [
+        ScalarOutput::AxleFx,
+        ScalarOutput::AxleFz,
+        ScalarOutput::AxleMy,
+        ScalarOutput::ContactW,
+        ScalarOutput::ContactV,
+        ScalarOutput::ContactDw,
+    ];
+}
+
+/// The axle load and the contact deformation as one array, by [`ScalarOutput`].
+fn scalar_outputs_of(axle: AxleLoad, contact: ContactDeformation) -> [f64; 6] {
+    [axle.fx, axle.fz, axle.my, contact.w, contact.v, contact.dw]
 }
 
 /// A point load on the ring, in addition to contact.Fz and contact.Fx at contact.phi, held over
@@ -272,9 +301,8 @@ pub struct RingTire {
     next: ModalState,
     /// The state as held before a step that changed the basis, to put back if it is refused.
     before_rebase: ModalState,
-    /// The outputs of the current state.
-    contact: ContactDeformation,
-    axle: AxleLoad,
+    /// The outputs of the current state, by [`ScalarOutput`].
+    outputs: [f64; 6],
     time: f64,
     ring_angle: f64,
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
@@ -293,10 +321,32 @@ pub struct RingTire {
     tabled_points: Vec<(usize, f64, f64)>,
     /// The compiled kernel variant the steps use.
     kernel: KernelVariant,
-    hub_stiffness: f64,
-    hub_damping: f64,
-    torsional_stiffness: f64,
-    torsional_damping: f64,
+    /// The axle load of modes 0 and 1 (see [`Self::axle_load_of`]), per unit of each number.
+    axle_gains: AxleGains,
+}
+
+/// The hub force Z + i X = y1 gain[0] + y1' gain[1] (i pi r (k y1 + c y1') e^{i phi0}, the
+/// sidewall's springs and dampers on n = 1) and the torque T = Re y0 torque[0] + Re y0'
+/// torque[1] (2 pi r^2 (k_t y0 + c_t y0') on n = 0), with the constants multiplied out once.
+#[derive(Clone, Copy, Debug)]
+struct AxleGains {
+    force: [C; 2],
+    torque: [f64; 2],
+}
+
+impl AxleGains {
+    fn new(params: &TireParameters) -> Self {
+        let r = params.radius;
+        let hub_stiffness = params.radial_stiffness + params.tangential_stiffness;
+        let hub_damping = super::modal::modal_damping(params, 1);
+        let force = I * PI * r * C::from_polar(1.0, params.contact_angle);
+        let torque = 2.0 * PI * r * r;
+        let torque_damping = super::modal::modal_damping(params, 0);
+        Self {
+            force: [force * hub_stiffness, force * hub_damping],
+            torque: [torque * params.tangential_stiffness, torque * torque_damping],
+        }
+    }
 }
 
 /// nu_1, nu_2 as the four numbers of [`DynamicState::held_bases`].
@@ -398,8 +448,8 @@ impl AngleHarmonics {
 struct Advanced {
     ring_angle: f64,
     omega: f64,
-    end_inputs: Inputs,
-    ramped: bool,
+    /// The inputs at the end of a ramped step (None when they are held).
+    ramped_inputs: Option<Inputs>,
     /// Point loads were applied (their ramps advance with the step).
     point_loads: bool,
     contact: ContactDeformation,
@@ -445,8 +495,7 @@ impl RingTire {
             state: ModalState::zeros(count),
             next: ModalState::zeros(count),
             before_rebase: ModalState::zeros(count),
-            contact: ContactDeformation::default(),
-            axle: AxleLoad::default(),
+            outputs: [0.0; 6],
             time: 0.0,
             ring_angle: 0.0,
             ring_speed: 0.0,
@@ -458,10 +507,7 @@ impl RingTire {
             point_modal_loads: ModalLoads::zeros(count),
             tabled_points: Vec::new(),
             kernel: kernel_variant(),
-            hub_stiffness: params.radial_stiffness + params.tangential_stiffness,
-            hub_damping: super::modal::modal_damping(&params, 1),
-            torsional_stiffness: params.tangential_stiffness,
-            torsional_damping: super::modal::modal_damping(&params, 0),
+            axle_gains: AxleGains::new(&params),
         };
         tire.rebuild_models(0.0);
         tire.refresh_outputs();
@@ -674,13 +720,13 @@ impl RingTire {
     /// Takes the step `a` computed into `next`.
     #[inline(always)]
     fn take(&mut self, a: Advanced, time: f64, h: f64) {
-        (self.contact, self.axle) = (a.contact, a.axle);
+        self.outputs = scalar_outputs_of(a.axle, a.contact);
         std::mem::swap(&mut self.state, &mut self.next);
         self.ring_angle = a.ring_angle;
         self.ring_speed = a.omega;
         self.time = time + h;
-        if a.ramped {
-            self.drive.advance_to(a.end_inputs);
+        if let Some(end) = a.ramped_inputs {
+            self.drive.advance_to(end);
         }
         if a.point_loads {
             for load in &mut self.point_loads {
@@ -750,13 +796,20 @@ impl RingTire {
     /// into the step, so that its result is not passed through memory.
     #[inline(always)]
     fn advance_next(&mut self, time: f64, h: f64, tabled: Option<&AngleHarmonics>) -> Result<Advanced, TireError> {
-        // Finite and > 0 (NaN fails both comparisons), in two comparisons.
-        if !(h > 0.0 && h < f64::INFINITY) {
+        // Finite and > 0: h * 0 is 0 only for finite h, and NaN fails both (four instructions;
+        // `h < inf` becomes a longer test of the bits).
+        if !((h > 0.0) & (h * 0.0 == 0.0)) {
+            cold_path();
             return Err(TireError::InvalidStep(h));
         }
         // Inputs held over the step (no rates: the common case) need no second set of loads.
         let ramped = self.drive.ramped();
-        let end_inputs = if ramped { self.drive.advanced(h)? } else { *self.drive.inputs() };
+        let ramped_inputs = if ramped {
+            cold_path();
+            Some(self.drive.advanced(h)?)
+        } else {
+            None
+        };
         // At phi0 (to the bit) a point load adds to the contact pair: (F_t, f, dF_t, df).
         let mut at_contact = if self.point_loads.is_empty() { None } else { Some(self.gather_point_loads(h)?) };
         if let Some(table) = tabled.filter(|_| !self.tabled_points.is_empty()) {
@@ -769,9 +822,13 @@ impl RingTire {
             at_contact = Some((pair, true));
         }
         let start = frame::to_paper(&self.drive.felt(self.drive.inputs())?);
-        let end = if ramped { frame::to_paper(&self.drive.felt(&end_inputs)?) } else { start };
+        let end = match &ramped_inputs {
+            Some(end_inputs) => frame::to_paper(&self.drive.felt(end_inputs)?),
+            None => start,
+        };
         let rebased = self.models_omega.to_bits() != start.omega.to_bits();
         if rebased {
+            cold_path();
             self.before_rebase.copy_from(&self.state);
         }
         self.prepare_step(h, start.omega);
@@ -808,29 +865,29 @@ impl RingTire {
         } else {
             advance(self.kernel, &self.state, &mut self.next, tables, &loads)
         };
-        let refused = if sums.finite {
-            // The contact sums are finite; the axle load is checked here.
-            let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
-            let axle = self.axle_load_of(&self.next);
-            if axle.fx.is_finite() && axle.fz.is_finite() && axle.my.is_finite() {
-                Ok((contact, axle))
-            } else {
-                Err(axle_overflow(time, axle))
-            }
-        } else {
+        let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
+        let axle = self.axle_load_of(&self.next);
+        // x * 0 is 0 for finite x and NaN otherwise: one branch for the contact sums and the
+        // axle load together.
+        let axle_finite = axle.fx * 0.0 + axle.fz * 0.0 + axle.my * 0.0 == 0.0;
+        let refused = if sums.finite & axle_finite {
+            Ok((contact, axle))
+        } else if !sums.finite {
             Err(TireError::Diverged { time })
+        } else {
+            Err(axle_overflow(time, axle))
         };
         match refused {
             Ok((contact, axle)) => Ok(Advanced {
                 ring_angle,
                 omega: start.omega,
-                end_inputs,
-                ramped,
+                ramped_inputs,
                 point_loads: at_contact.is_some(),
                 contact,
                 axle,
             }),
             Err(error) => {
+                cold_path();
                 // The outputs use the models of the state's ring speed: put them back, and the
                 // state exactly as it was held (not as rebased twice).
                 self.sync_models();
@@ -993,33 +1050,39 @@ impl RingTire {
 
     /// Force and moment of the tire on the hub, ISO 8855. Only n = 1 loads the hub's force and
     /// n = 0 its moment: the sidewall springs and dampers integrated over the circumference.
+    #[inline]
     pub fn axle_load(&self) -> AxleLoad {
-        self.axle
+        let [fx, fz, my, ..] = self.outputs;
+        AxleLoad { fx, fz, my }
     }
 
     #[inline(always)]
     fn axle_load_of(&self, state: &ModalState) -> AxleLoad {
-        let r = self.params.radius;
-        // Rotating frame to fixed: times e^{i Theta} = e^{i phi0} e^{-i theta0}.
-        let (y1, y1_dot) = state.get(1, &self.basis);
-        let force = I * PI * r * (y1 * self.hub_stiffness + y1_dot * self.hub_damping) * self.contact_rotor;
-        let (y0, y0_dot) = state.get(0, &self.basis);
-        let (y0, y0_dot) = (y0.re, y0_dot.re);
-        let torque = 2.0 * PI * r * r * (self.torsional_stiffness * y0 + self.torsional_damping * y0_dot);
-        frame::axle_to_iso(force, torque)
+        // Rotating frame to fixed: times e^{i Theta} = e^{i phi0} e^{-i theta0} (in the gains).
+        let [(y0, y0_dot), (y1, y1_dot)] = state.hub_modes();
+        let AxleGains { force, torque } = self.axle_gains;
+        frame::axle_to_iso(y1 * force[0] + y1_dot * force[1], y0.re * torque[0] + y0_dot.re * torque[1])
     }
 
     /// Ring displacement and radial rate at the contact point (Eq. 11 with w = -v'), from the
     /// state alone: the rate uses the ring speed of the last step, not a newly set omega.
+    #[inline]
     pub fn contact_deformation(&self) -> ContactDeformation {
-        self.contact
+        let [.., w, v, dw] = self.outputs;
+        ContactDeformation { w, v, dw }
+    }
+
+    /// [`Self::axle_load`] and [`Self::contact_deformation`] as one array, indexed by
+    /// [`ScalarOutput`] (`as usize`): one value can be read alone.
+    #[inline]
+    pub fn scalar_outputs(&self) -> &[f64; 6] {
+        &self.outputs
     }
 
     /// Recomputes the outputs of the state, with the models of its ring speed.
     fn refresh_outputs(&mut self) {
         let (w, v, dw) = contact_sums(self.kernel, &self.state, &self.output_weights, &self.basis);
-        self.contact = ContactDeformation { w, v, dw };
-        self.axle = self.axle_load_of(&self.state);
+        self.outputs = scalar_outputs_of(self.axle_load_of(&self.state), ContactDeformation { w, v, dw });
     }
 
     /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
