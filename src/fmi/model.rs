@@ -7,8 +7,8 @@ use crate::model_description::INFO;
 use crate::variables::{Binding, Causality, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, Variable};
 use fmu_kit::{CallResult, FmiState, FmuModel, Logger, ModelInfo, OK, WARNING};
 use ref_ring::{
-    Access, AxleLoad, ContactDeformation, Damping, Input, Inputs, ParameterError, PropagatorKind, Range, RingTire,
-    StepInputs, TireError, TireParameters, modal,
+    Access, Damping, Input, Inputs, ParameterError, PropagatorKind, Range, RingTire, ScalarOutput, StepInputs,
+    TireError, TireParameters, modal,
 };
 use std::f64::consts::TAU;
 use std::sync::OnceLock;
@@ -19,48 +19,49 @@ pub fn table() -> &'static [Variable] {
     TABLE.get_or_init(crate::variables::variables)
 }
 
-/// How a scalar output is read from the core's axle load and contact deformation.
-type ScalarRead = fn(&AxleLoad, &ContactDeformation) -> f64;
-
-/// The outputs every step reads, each with its read, in the order of [`scalar_output_slots`].
-const SCALAR_OUTPUTS: [(Binding, ScalarRead); 6] = [
-    (Binding::AxleFx, |a, _| a.fx),
-    (Binding::AxleFz, |a, _| a.fz),
-    (Binding::AxleMy, |a, _| a.my),
-    (Binding::ContactW, |_, c| c.w),
-    (Binding::ContactV, |_, c| c.v),
-    (Binding::ContactDw, |_, c| c.dw),
+/// The outputs every step reads, each with its index in the core's [`RingTire::scalar_outputs`].
+const SCALAR_OUTPUTS: [(Binding, ScalarOutput); 6] = [
+    (Binding::AxleFx, ScalarOutput::AxleFx),
+    (Binding::AxleFz, ScalarOutput::AxleFz),
+    (Binding::AxleMy, ScalarOutput::AxleMy),
+    (Binding::ContactW, ScalarOutput::ContactW),
+    (Binding::ContactV, ScalarOutput::ContactV),
+    (Binding::ContactDw, ScalarOutput::ContactDw),
 ];
 
-/// Per value reference, the index of its binding in [`SCALAR_OUTPUTS`] (`u8::MAX` if it is
-/// none of them): one byte to read on fmi2GetReal's path instead of the table row.
+/// Per value reference, the index of its output in [`RingTire::scalar_outputs`] (`u8::MAX` if
+/// it is none of them): one byte to read on fmi2GetReal's path instead of the table row.
 fn scalar_output_slots() -> &'static [u8] {
     static SLOTS: OnceLock<Vec<u8>> = OnceLock::new();
     SLOTS.get_or_init(|| {
-        let slot =
-            |var: &Variable| SCALAR_OUTPUTS.iter().position(|&(b, _)| b == var.binding).map_or(u8::MAX, |i| i as u8);
+        let slot = |var: &Variable| {
+            SCALAR_OUTPUTS.iter().find(|&&(b, _)| b == var.binding).map_or(u8::MAX, |&(_, output)| output as u8)
+        };
         table().iter().map(slot).collect()
     })
 }
 
 /// fmi2GetReal's call of every step: if every reference is a scalar output and every value is
-/// finite, writes them and returns true; otherwise returns false, and [`TireModel::reals`] reads
-/// the call again (and names what it refuses).
+/// finite, writes them and returns true; otherwise returns false (having written some values),
+/// and [`TireModel::reals`] reads the call again (and names what it refuses).
 #[inline]
 fn scalar_reals(tire: &RingTire, vrs: &[u32], values: &mut [f64]) -> bool {
-    let (axle, contact, slots) = (tire.axle_load(), tire.contact_deformation(), scalar_output_slots());
-    let scalars = SCALAR_OUTPUTS.map(|(_, read)| read(&axle, &contact));
-    // x * 0 is 0 for finite x and NaN otherwise: one branch for the six.
-    if scalars.iter().fold(0.0, |sum, &x| sum + x * 0.0) != 0.0 {
-        return false;
-    }
+    let (outputs, slots) = (tire.scalar_outputs(), scalar_output_slots());
+    // Each value read alone from the core: the step has just stored them, not all in the same
+    // pieces, and a copy's wider load over two of them waits for both stores to retire (a
+    // store-to-load forward that fails: some 5 ns a call).
+    let mut zero = 0.0;
     for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-        match slots.get(vr as usize).and_then(|&slot| scalars.get(slot as usize)) {
-            Some(&scalar) => *value = scalar,
+        match slots.get(vr as usize).and_then(|&slot| outputs.get(slot as usize)) {
+            Some(&x) => {
+                // x * 0 is 0 for finite x and NaN otherwise: one branch for the call.
+                zero += x * 0.0;
+                *value = x;
+            }
             None => return false,
         }
     }
-    true
+    zero == 0.0
 }
 
 /// One instance's tire: what an FMU state holds.
@@ -180,10 +181,8 @@ impl TireModel {
     #[inline(never)]
     fn reals(&self, tire: Option<&RingTire>, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         let (table, slots) = (table(), scalar_output_slots());
-        // The core keeps the scalar outputs of its state: these are copies (SCALAR_OUTPUTS).
-        let axle = tire.map(RingTire::axle_load).unwrap_or_default();
-        let contact = tire.map(RingTire::contact_deformation).unwrap_or_default();
-        let scalars = SCALAR_OUTPUTS.map(|(_, read)| read(&axle, &contact));
+        // The core keeps the scalar outputs of its state (SCALAR_OUTPUTS).
+        let scalars = tire.map_or([0.0; 6], |tire| *tire.scalar_outputs());
         // Every ring.w of the call, in one pass over the modes on the first one read.
         let mut profile: Option<[f64; PROFILE_POINTS]> = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
@@ -259,10 +258,11 @@ impl TireModel {
     /// Warns once when the tire runs above its critical speed; on every step's path.
     #[inline]
     fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        if self.warned_supercritical {
+            return OK;
+        }
         match &self.core {
-            Core::Running(tire) if !self.warned_supercritical && tire.is_supercritical() => {
-                self.warn_supercritical(log)
-            }
+            Core::Running(tire) if tire.is_supercritical() => self.warn_supercritical(log),
             _ => OK,
         }
     }
