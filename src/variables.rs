@@ -4,6 +4,7 @@
 
 use fmu_kit::TableBuilder;
 pub use fmu_kit::{Causality, Kind, Unit, Variability};
+use ref_ring::ScalarOutput;
 
 /// Number of points of the radial profile `ring.w[k]`.
 pub const PROFILE_POINTS: usize = 72;
@@ -22,12 +23,8 @@ pub enum Binding {
     ContactFx,
     HubAx,
     HubAz,
-    AxleFx,
-    AxleFz,
-    AxleMy,
-    ContactW,
-    ContactV,
-    ContactDw,
+    /// A scalar output of the core, read from [`ref_ring::RingTire::scalar_outputs`].
+    Scalar(ScalarOutput),
     /// ring.w[k + 1], at contact.phi + 2 pi k / 72.
     RingW(usize),
     OmegaCritical,
@@ -111,14 +108,32 @@ pub fn variables_with_parameters(d: &ref_ring::TireParameters) -> Vec<Variable> 
     t.push("hub.az", Input, real("m/s2", Some(paper.hub_az)), B::HubAz, "Hub acceleration, z up (ISO 8855)");
     // Outputs are functions of the state alone (inputs act through the next step): no dependencies.
     let output = |unit| real(unit, None);
-    t.push("axle.Fx", Output, output("N"), B::AxleFx, "Force of the tire on the hub, x forward (ISO 8855)");
-    t.push("axle.Fz", Output, output("N"), B::AxleFz, "Force of the tire on the hub, z up (ISO 8855)");
-    t.push("axle.My", Output, output("N.m"), B::AxleMy, "Moment of the tire on the hub about y (ISO 8855)");
+    t.push(
+        "axle.Fx",
+        Output,
+        output("N"),
+        B::Scalar(ScalarOutput::AxleFx),
+        "Force of the tire on the hub, x forward (ISO 8855)",
+    );
+    t.push(
+        "axle.Fz",
+        Output,
+        output("N"),
+        B::Scalar(ScalarOutput::AxleFz),
+        "Force of the tire on the hub, z up (ISO 8855)",
+    );
+    t.push(
+        "axle.My",
+        Output,
+        output("N.m"),
+        B::Scalar(ScalarOutput::AxleMy),
+        "Moment of the tire on the hub about y (ISO 8855)",
+    );
     let w_text = "Radial ring displacement at the contact point, positive outward (negative under load)";
-    t.push("contact.w", Output, output("m"), B::ContactW, w_text);
+    t.push("contact.w", Output, output("m"), B::Scalar(ScalarOutput::ContactW), w_text);
     let v_text = "Tangential ring displacement at the contact point, positive in the direction of contact.Fx";
-    t.push("contact.v", Output, output("m"), B::ContactV, v_text);
-    t.push("contact.dw", Output, output("m/s"), B::ContactDw, "Rate of contact.w");
+    t.push("contact.v", Output, output("m"), B::Scalar(ScalarOutput::ContactV), v_text);
+    t.push("contact.dw", Output, output("m/s"), B::Scalar(ScalarOutput::ContactDw), "Rate of contact.w");
     for k in 0..PROFILE_POINTS {
         let text = format!("Radial ring displacement at contact.phi + {} deg", k * 360 / PROFILE_POINTS);
         t.push(format!("ring.w[{}]", k + 1), Output, output("m"), B::RingW(k), text);

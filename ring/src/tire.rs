@@ -52,18 +52,6 @@ pub enum ScalarOutput {
     ContactDw,
 }
 
-impl ScalarOutput {
-    /// Every scalar output, in the order of [`RingTire::scalar_outputs`].
-    pub const ALL: [ScalarOutput; 6] = [
-        ScalarOutput::AxleFx,
-        ScalarOutput::AxleFz,
-        ScalarOutput::AxleMy,
-        ScalarOutput::ContactW,
-        ScalarOutput::ContactV,
-        ScalarOutput::ContactDw,
-    ];
-}
-
 /// The axle load and the contact deformation as one array, by [`ScalarOutput`].
 fn scalar_outputs_of(axle: AxleLoad, contact: ContactDeformation) -> [f64; 6] {
     [axle.fx, axle.fz, axle.my, contact.w, contact.v, contact.dw]

@@ -7,8 +7,8 @@ use crate::model_description::INFO;
 use crate::variables::{Binding, Causality, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, Variable};
 use fmu_kit::{CallResult, FmiState, FmuModel, Logger, ModelInfo, OK, WARNING};
 use ref_ring::{
-    Access, Damping, Input, Inputs, ParameterError, PropagatorKind, Range, RingTire, ScalarOutput, StepInputs,
-    TireError, TireParameters, modal,
+    Access, Damping, Input, Inputs, ParameterError, PropagatorKind, Range, RingTire, StepInputs, TireError,
+    TireParameters, modal,
 };
 use std::f64::consts::TAU;
 use std::sync::OnceLock;
@@ -19,23 +19,14 @@ pub fn table() -> &'static [Variable] {
     TABLE.get_or_init(crate::variables::variables)
 }
 
-/// The outputs every step reads, each with its index in the core's [`RingTire::scalar_outputs`].
-const SCALAR_OUTPUTS: [(Binding, ScalarOutput); 6] = [
-    (Binding::AxleFx, ScalarOutput::AxleFx),
-    (Binding::AxleFz, ScalarOutput::AxleFz),
-    (Binding::AxleMy, ScalarOutput::AxleMy),
-    (Binding::ContactW, ScalarOutput::ContactW),
-    (Binding::ContactV, ScalarOutput::ContactV),
-    (Binding::ContactDw, ScalarOutput::ContactDw),
-];
-
 /// Per value reference, the index of its output in [`RingTire::scalar_outputs`] (`u8::MAX` if
 /// it is none of them): one byte to read on fmi2GetReal's path instead of the table row.
 fn scalar_output_slots() -> &'static [u8] {
     static SLOTS: OnceLock<Vec<u8>> = OnceLock::new();
     SLOTS.get_or_init(|| {
-        let slot = |var: &Variable| {
-            SCALAR_OUTPUTS.iter().find(|&&(b, _)| b == var.binding).map_or(u8::MAX, |&(_, output)| output as u8)
+        let slot = |var: &Variable| match var.binding {
+            Binding::Scalar(output) => output as u8,
+            _ => u8::MAX,
         };
         table().iter().map(slot).collect()
     })
@@ -181,7 +172,7 @@ impl TireModel {
     #[inline(never)]
     fn reals(&self, tire: Option<&RingTire>, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         let (table, slots) = (table(), scalar_output_slots());
-        // The core keeps the scalar outputs of its state (SCALAR_OUTPUTS).
+        // The core keeps the scalar outputs of its state (Binding::Scalar).
         let scalars = tire.map_or([0.0; 6], |tire| *tire.scalar_outputs());
         // Every ring.w of the call, in one pass over the modes on the first one read.
         let mut profile: Option<[f64; PROFILE_POINTS]> = None;
