@@ -22,7 +22,13 @@ use num_complex::Complex64;
 /// other in memory: the step then reads each as fmi2SetReal wrote it, with its own load, not
 /// with a wider load over two that would wait for both stores to retire (a store-to-load
 /// forward that fails). FMU states name the fields, so the order is free.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+///
+/// `repr(C)`: each field at 8 bytes times its [`Input`]'s number, so that setting one input by
+/// its number is one store (no jump table).
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize, bytemuck::Pod, bytemuck::Zeroable,
+)]
+#[repr(C)]
 pub struct Inputs {
     /// Radial contact force at the contact point [N], positive when the road pushes the tread
     /// toward the hub.
@@ -66,14 +72,9 @@ impl Inputs {
         }
     }
 
+    #[inline]
     fn field(&mut self, input: Input) -> &mut f64 {
-        match input {
-            Input::Omega => &mut self.omega,
-            Input::ContactFz => &mut self.contact_fz,
-            Input::ContactFx => &mut self.contact_fx,
-            Input::HubAx => &mut self.hub_ax,
-            Input::HubAz => &mut self.hub_az,
-        }
+        &mut bytemuck::cast_mut::<Inputs, [f64; 5]>(self)[input as usize]
     }
 
     /// self + rate * dt, componentwise, except omega: the ring speed is held over a step.
@@ -88,19 +89,38 @@ impl Inputs {
     }
 }
 
-/// One field of [`Inputs`].
+/// One field of [`Inputs`], numbered by its place there ([`Self::number`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
 pub enum Input {
-    Omega,
-    ContactFz,
-    ContactFx,
-    HubAx,
-    HubAz,
+    Omega = 2,
+    ContactFz = 0,
+    ContactFx = 3,
+    HubAx = 1,
+    HubAz = 4,
 }
 
 impl Input {
     /// Every input, in the order of the FMU's variables.
     pub const ALL: [Input; 5] = [Input::Omega, Input::ContactFz, Input::ContactFx, Input::HubAx, Input::HubAz];
+
+    /// The input's place in [`Inputs`]: a small number that names it (an importer's slot).
+    pub fn number(self) -> u8 {
+        self as u8
+    }
+
+    /// The input of a [`Self::number`]; None past the last.
+    #[inline]
+    pub fn of_number(number: u8) -> Option<Input> {
+        Some(match number {
+            0 => Input::ContactFz,
+            1 => Input::HubAx,
+            2 => Input::Omega,
+            3 => Input::ContactFx,
+            4 => Input::HubAz,
+            _ => return None,
+        })
+    }
 }
 
 /// What the next step is driven by: the inputs, their rates (first-order hold) and gravity.
@@ -287,4 +307,25 @@ pub struct AxleLoad {
 /// From the paper's hub force Z + i X and torque T (direction of increasing phi).
 pub(crate) fn axle_to_iso(force_z_plus_i_x: Complex64, torque: f64) -> AxleLoad {
     AxleLoad { fx: force_z_plus_i_x.im, fz: -force_z_plus_i_x.re, my: -torque }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_input_is_set_in_its_own_field_and_found_by_its_number() {
+        for (k, &input) in Input::ALL.iter().enumerate() {
+            let mut inputs = StepInputs::default();
+            let value = 10.0 + k as f64;
+            inputs.set(input, value).unwrap();
+            // Only that field changed (get names the fields one by one).
+            for &other in &Input::ALL {
+                let expected = if other == input { value } else { 0.0 };
+                assert_eq!(inputs.inputs().get(other), expected, "{input:?} set, {other:?} read");
+            }
+            assert_eq!(Input::of_number(input.number()), Some(input));
+        }
+        assert_eq!(Input::of_number(5), None);
+    }
 }

@@ -459,12 +459,12 @@ impl FmuModel for TireModel {
     }
 
     fn input_slot(var: &Variable) -> Option<u8> {
-        input_of(var.binding).and_then(|input| Input::ALL.iter().position(|&i| i == input)).map(|slot| slot as u8)
+        input_of(var.binding).map(Input::number)
     }
 
     #[inline]
     fn set_input_slot(&mut self, slot: u8, value: f64) {
-        if let Some(&input) = Input::ALL.get(slot as usize) {
+        if let Some(input) = Input::of_number(slot) {
             // The kit passes only finite values, which the core never refuses.
             let refused = self.step_inputs_mut().set(input, value).is_err();
             debug_assert!(!refused, "input slot {slot}: {value} refused");
