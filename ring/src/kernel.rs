@@ -804,15 +804,41 @@ fn add_point<V: Vector>(
     }
 }
 
-/// Contact-point outputs, and `finite`: false if a new state value is not finite or an output
-/// overflows. Every held lane enters dw with a finite weight (0 * NaN and 0 * inf are NaN), and
-/// dw is checked, so no separate check of the state is needed.
+/// Contact-point outputs of a step. Every held lane enters dw with a finite weight (0 * NaN and
+/// 0 * inf are NaN), so [`Self::finite`] is false if a new state value is not finite or an
+/// output overflows: no separate check of the state is needed.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct StepSums {
     pub w: f64,
     pub v: f64,
     pub dw: f64,
-    pub finite: bool,
+}
+
+impl StepSums {
+    #[inline(always)]
+    fn of((w, v, dw): (f64, f64, f64)) -> Self {
+        StepSums { w, v, dw }
+    }
+
+    /// 0 if the three are finite, NaN otherwise (x * 0 is 0 only for finite x): to be checked
+    /// with other values in one test.
+    #[inline(always)]
+    pub fn zero_if_finite(&self) -> f64 {
+        self.w * 0.0 + self.v * 0.0 + self.dw * 0.0
+    }
+
+    #[inline(always)]
+    pub fn finite(&self) -> bool {
+        self.zero_if_finite() == 0.0
+    }
+
+    /// The sums of the wide kernel's accumulator lanes, in the caller: the lanes pass through
+    /// memory once (a call to sum them and a second result in memory lengthened the chain from
+    /// the kernel's last block to the step's check).
+    #[inline(always)]
+    fn of_lanes(lanes: &[Lane; 3]) -> Self {
+        Self::of(sum_lanes(lanes))
+    }
 }
 
 /// The contact sums, lane by lane: the parts of a block add into the same accumulators (three
@@ -846,12 +872,19 @@ impl<V: Vector> Accumulators<V> {
         self.dw += d(3).mul_add(s.r_im, d(2).mul_add(s.r_re, d(1).mul_add(s.p_im, d(0) * s.p_re)));
     }
 
+    /// The accumulators, lane by lane (w, v, dw).
     #[inline(always)]
-    fn total(&self) -> (f64, f64, f64) {
+    fn lanes(&self) -> [Lane; 3] {
         let mut lanes = [Lane::default(); 3];
         self.w.store(&mut lanes[0], 0);
         self.v.store(&mut lanes[1], 0);
         self.dw.store(&mut lanes[2], 0);
+        lanes
+    }
+
+    #[inline(always)]
+    fn total(&self) -> (f64, f64, f64) {
+        let lanes = self.lanes();
         if V::PARTS == 2 {
             // Two-lane accumulators (the rest of each lane is zero): summed in line, as
             // lane_sums would, to the sign of a zero.
@@ -865,7 +898,13 @@ impl<V: Vector> Accumulators<V> {
 /// The sums of the lanes, in lane order. Not inlined: where LLVM sees the accumulators end in a
 /// horizontal sum, its SLP vectorizer splits their 256-bit lanes into 128-bit and scalar pieces.
 #[inline(never)]
-fn lane_sums([w, v, dw]: &[Lane; 3]) -> (f64, f64, f64) {
+fn lane_sums(lanes: &[Lane; 3]) -> (f64, f64, f64) {
+    sum_lanes(lanes)
+}
+
+/// [`lane_sums`] in line, where no 256-bit code is around it.
+#[inline(always)]
+fn sum_lanes([w, v, dw]: &[Lane; 3]) -> (f64, f64, f64) {
     let sum = |x: &Lane| x.0.iter().sum();
     (sum(w), sum(v), sum(dw))
 }
@@ -930,7 +969,7 @@ pub(crate) fn advance(
     match kernel {
         KernelVariant::Wide if state.blocks.len() > 1 => {
             let l = loads;
-            v3::advance_wide(
+            StepSums::of_lanes(&v3::advance_wide(
                 state,
                 next,
                 tables,
@@ -938,7 +977,7 @@ pub(crate) fn advance(
                 (l.tangential_change, l.radial_change),
                 (l.hub.re, l.hub.im),
                 (l.hub_change.re, l.hub_change.im),
-            )
+            ))
         }
         _ => advance_baseline(state, next, tables, loads),
     }
@@ -953,7 +992,7 @@ fn advance_baseline(
     tables: (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
 ) -> StepSums {
-    advance_any::<Baseline>(state, next, tables, loads)
+    StepSums::of(advance_any::<Baseline>(state, next, tables, loads).total())
 }
 
 #[inline(always)]
@@ -962,7 +1001,7 @@ fn advance_any<V: Vector>(
     next: &mut ModalState,
     tables: (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
-) -> StepSums {
+) -> Accumulators<V> {
     let none = ModalLoads::default();
     if loads.tangential_change != 0.0 || loads.radial_change != 0.0 || loads.hub_change != C::new(0.0, 0.0) {
         advance_general::<V, true, false>(state, next, tables, loads, &none)
@@ -982,7 +1021,7 @@ pub(crate) fn advance_loaded(
 ) -> StepSums {
     match kernel {
         KernelVariant::Baseline => advance_loaded_baseline(state, next, tables, loads, points),
-        KernelVariant::Wide => v3::advance_loaded_wide(state, next, tables, loads, points),
+        KernelVariant::Wide => StepSums::of_lanes(&v3::advance_loaded_wide(state, next, tables, loads, points)),
     }
 }
 
@@ -993,7 +1032,7 @@ fn advance_loaded_baseline(
     loads: &StepLoads,
     points: &ModalLoads,
 ) -> StepSums {
-    advance_loaded_any::<Baseline>(state, next, tables, loads, points)
+    StepSums::of(advance_loaded_any::<Baseline>(state, next, tables, loads, points).total())
 }
 
 #[inline(always)]
@@ -1003,7 +1042,7 @@ fn advance_loaded_any<V: Vector>(
     tables: (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
     points: &ModalLoads,
-) -> StepSums {
+) -> Accumulators<V> {
     let ramped = points.ramped
         || loads.tangential_change != 0.0
         || loads.radial_change != 0.0
@@ -1079,7 +1118,7 @@ fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
     (table, outputs, basis): (&StepTable, &OutputTable, &Basis),
     loads: &StepLoads,
     points: &ModalLoads,
-) -> StepSums {
+) -> Accumulators<V> {
     let count = state.blocks.len();
     let (old, new) = (&state.blocks[..count], &mut next.blocks[..count]);
     let (steps, ramps, weights) = (&table.blocks[..count], &table.ramps[..count], &outputs.blocks[..count]);
@@ -1130,9 +1169,7 @@ fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
             });
         }
     }
-    let (w, v, dw) = sums.total();
-    // x * 0 is 0 for finite x and NaN otherwise: one branch for the three.
-    StepSums { w, v, dw, finite: w * 0.0 + v * 0.0 + dw * 0.0 == 0.0 }
+    sums
 }
 
 /// The hub-acceleration load on mode n = 1 (lane 1 of block 0, in part 0).
@@ -1596,7 +1633,7 @@ mod v3 {
         (tangential_change, radial_change): (f64, f64),
         (hub_re, hub_im): (f64, f64),
         (hub_change_re, hub_change_im): (f64, f64),
-    ) -> StepSums {
+    ) -> [Lane; 3] {
         let loads = StepLoads {
             tangential,
             radial,
@@ -1605,7 +1642,7 @@ mod v3 {
             hub: C::new(hub_re, hub_im),
             hub_change: C::new(hub_change_re, hub_change_im),
         };
-        advance_any::<Fused>(state, next, tables, &loads)
+        advance_any::<Fused>(state, next, tables, &loads).lanes()
     }
 
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
@@ -1615,8 +1652,8 @@ mod v3 {
         tables: (&StepTable, &OutputTable, &Basis),
         loads: &StepLoads,
         points: &ModalLoads,
-    ) -> StepSums {
-        advance_loaded_any::<Fused>(state, next, tables, loads, points)
+    ) -> [Lane; 3] {
+        advance_loaded_any::<Fused>(state, next, tables, loads, points).lanes()
     }
 
     #[multiversion(targets("x86_64+avx+avx2+fma"), dispatcher = "indirect")]
@@ -1731,7 +1768,7 @@ mod tests {
                             let mut next = ModalState::zeros(modes);
                             let sums =
                                 advance(kernel, &state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
-                            assert!(!sums.finite, "modes {modes}, mode {bad}, component {component}: {value}");
+                            assert!(!sums.finite(), "modes {modes}, mode {bad}, component {component}: {value}");
                         }
                     }
                 }
@@ -1743,7 +1780,7 @@ mod tests {
                 let sums = advance(kernel, &state, &mut next, (&table, &outputs, &basis), &StepLoads::default());
                 // Large but finite lanes whose weighted sums cancel are accepted.
                 if !eigen {
-                    assert!(sums.finite);
+                    assert!(sums.finite());
                 }
                 assert_eq!(next, state);
             }

@@ -291,6 +291,9 @@ pub struct RingTire {
     before_rebase: ModalState,
     /// The outputs of the current state, by [`ScalarOutput`].
     outputs: [f64; 6],
+    /// Whether every one of `outputs` is finite (a step checks them; a state set from outside
+    /// may overflow them).
+    outputs_finite: bool,
     time: f64,
     ring_angle: f64,
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
@@ -298,6 +301,9 @@ pub struct RingTire {
     critical_speed: Option<f64>,
     /// e^{i phi0}.
     contact_rotor: C,
+    /// The hub load per unit hub acceleration, i m_1 e^{-i phi0} (see [`Self::hub_load`]), set
+    /// with the models.
+    hub_gain: C,
     /// The inputs, their rates and gravity: the one copy.
     drive: StepInputs,
     /// Point loads beyond contact.Fz/Fx, e^{i (angle - phi0)} of each, and the modal loads of
@@ -484,11 +490,13 @@ impl RingTire {
             next: ModalState::zeros(count),
             before_rebase: ModalState::zeros(count),
             outputs: [0.0; 6],
+            outputs_finite: true,
             time: 0.0,
             ring_angle: 0.0,
             ring_speed: 0.0,
             critical_speed: critical_speed(&params),
             contact_rotor: C::from_polar(1.0, params.contact_angle),
+            hub_gain: C::new(0.0, 0.0),
             drive: StepInputs::default(),
             point_loads: Vec::new(),
             point_rotors: Vec::new(),
@@ -609,6 +617,7 @@ impl RingTire {
             let g = model.generator();
             self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper, &self.basis);
         }
+        self.hub_gain = I * self.models[1].mass() * self.contact_rotor.conj();
         self.models_omega = omega_paper;
         self.steps_key = None;
     }
@@ -645,7 +654,7 @@ impl RingTire {
     /// The inertial load of an accelerating hub, i m_1 a, on n = 1 only (Eq. 14 with a uniform
     /// body force). Rotating frame: times e^{-i Theta}; contact frame: times e^{-i phi0}.
     fn hub_load(&self, hub_acceleration: C) -> C {
-        I * self.models[1].mass() * hub_acceleration * self.contact_rotor.conj()
+        self.hub_gain * hub_acceleration
     }
 
     /// Advances the state by h with the tire's propagator. On error nothing changes: time,
@@ -709,6 +718,7 @@ impl RingTire {
     #[inline(always)]
     fn take(&mut self, a: Advanced, time: f64, h: f64) {
         self.outputs = scalar_outputs_of(a.axle, a.contact);
+        self.outputs_finite = true;
         std::mem::swap(&mut self.state, &mut self.next);
         self.ring_angle = a.ring_angle;
         self.ring_speed = a.omega;
@@ -855,12 +865,13 @@ impl RingTire {
         };
         let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
         let axle = self.axle_load_of(&self.next);
-        // x * 0 is 0 for finite x and NaN otherwise: one branch for the contact sums and the
-        // axle load together.
-        let axle_finite = axle.fx * 0.0 + axle.fz * 0.0 + axle.my * 0.0 == 0.0;
-        let refused = if sums.finite & axle_finite {
+        // x * 0 is 0 for finite x and NaN otherwise: one test for the contact sums and the
+        // axle load together, made once the kernel's two variants have joined (a flag of each
+        // went through memory, late on the step's longest chain).
+        let axle_zero = axle.fx * 0.0 + axle.fz * 0.0 + axle.my * 0.0;
+        let refused = if sums.zero_if_finite() + axle_zero == 0.0 {
             Ok((contact, axle))
-        } else if !sums.finite {
+        } else if !sums.finite() {
             Err(TireError::Diverged { time })
         } else {
             Err(axle_overflow(time, axle))
@@ -1067,10 +1078,19 @@ impl RingTire {
         &self.outputs
     }
 
+    /// Whether every one of [`Self::scalar_outputs`] is finite: always after a step (a step
+    /// whose outputs overflow is refused), not always after a state set from outside. One flag
+    /// to test, where testing the values would wait for the step's last results.
+    #[inline]
+    pub fn scalar_outputs_finite(&self) -> bool {
+        self.outputs_finite
+    }
+
     /// Recomputes the outputs of the state, with the models of its ring speed.
     fn refresh_outputs(&mut self) {
         let (w, v, dw) = contact_sums(self.kernel, &self.state, &self.output_weights, &self.basis);
         self.outputs = scalar_outputs_of(self.axle_load_of(&self.state), ContactDeformation { w, v, dw });
+        self.outputs_finite = self.outputs.iter().all(|x| x.is_finite());
     }
 
     /// Radial displacement w [m] at a fixed-frame angle (ISO, from the downward vertical,
@@ -1446,6 +1466,21 @@ mod tests {
         tire.set_input_rates(Inputs { hub_az: 1e308, ..Default::default() }).unwrap();
         tire.set_gravity(f64::MAX).unwrap();
         assert_eq!((tire.dynamic_state(), tire.contact_deformation(), tire.axle_load()), before);
+    }
+
+    #[test]
+    fn outputs_that_overflow_are_flagged_until_a_step_or_state_makes_them_finite() {
+        let mut tire = RingTire::new(TireParameters::default(), PropagatorKind::Perturbation).unwrap();
+        assert!(tire.scalar_outputs_finite());
+        // A finite state whose sidewall force overflows: the flag follows the outputs.
+        let huge = ModeState { a: f64::MAX, b: f64::MAX, a_dot: f64::MAX, b_dot: f64::MAX };
+        tire.set_mode_state(1, huge).unwrap();
+        assert!(tire.scalar_outputs().iter().any(|x| !x.is_finite()));
+        assert!(!tire.scalar_outputs_finite());
+        tire.set_mode_state(1, ModeState::default()).unwrap();
+        assert!(tire.scalar_outputs_finite());
+        tire.step(1e-4).unwrap();
+        assert!(tire.scalar_outputs_finite() && tire.scalar_outputs().iter().all(|x| x.is_finite()));
     }
 
     #[test]
