@@ -308,6 +308,20 @@ fn well_formed_states_with_bad_content_are_refused() {
     assert_eq!(fmu.outputs().unwrap(), expected);
 }
 
+#[test]
+fn a_state_whose_outputs_overflow_is_taken_but_its_outputs_are_refused() {
+    // Finite mode values (JSON holds them) whose sidewall force overflows: fmi2GetReal's short
+    // path (which trusts the core's flag) falls back to the checked one, which names the output.
+    let (fmu, bytes, _) = stepped();
+    let forged = forge(&bytes, |p| p["tire"]["held_modes"][1] = serde_json::json!([1e308, 1e308, 1e308, 1e308]));
+    let state = fmu.deserialize(&forged).expect("finite values are a valid state");
+    assert_eq!(fmu.set_state(state), OK);
+    assert_eq!(fmu.try_get_real("axle.Fz"), Err(ERROR));
+    let message = last_message();
+    assert!(message.contains("axle.Fz") && message.contains("too large to represent"), "{message}");
+    assert_eq!(fmu.outputs(), Err(ERROR));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Above the critical speed
 

@@ -32,27 +32,27 @@ fn scalar_output_slots() -> &'static [u8] {
     })
 }
 
-/// fmi2GetReal's call of every step: if every reference is a scalar output and every value is
+/// fmi2GetReal's call of every step: if every reference is a scalar output and every output is
 /// finite, writes them and returns true; otherwise returns false (having written some values),
 /// and [`TireModel::reals`] reads the call again (and names what it refuses).
 #[inline]
 fn scalar_reals(tire: &RingTire, vrs: &[u32], values: &mut [f64]) -> bool {
     let (outputs, slots) = (tire.scalar_outputs(), scalar_output_slots());
+    // The core knows whether its outputs are finite: one flag, where a test of the values would
+    // wait for the step's last results (a chain of 3 cycles per value).
+    if !tire.scalar_outputs_finite() {
+        return false;
+    }
     // Each value read alone from the core: the step has just stored them, not all in the same
     // pieces, and a copy's wider load over two of them waits for both stores to retire (a
     // store-to-load forward that fails: some 5 ns a call).
-    let mut zero = 0.0;
     for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
         match slots.get(vr as usize).and_then(|&slot| outputs.get(slot as usize)) {
-            Some(&x) => {
-                // x * 0 is 0 for finite x and NaN otherwise: one branch for the call.
-                zero += x * 0.0;
-                *value = x;
-            }
+            Some(&x) => *value = x,
             None => return false,
         }
     }
-    zero == 0.0
+    true
 }
 
 /// One instance's tire: what an FMU state holds.
