@@ -1145,7 +1145,9 @@ fn advance_general<V: Vector, const RAMP: bool, const POINTS: bool>(
         } else {
             let mut first =
                 with_points!(step_block::<V, false, RAMP>((&old[0], part), &steps[0], &ramps[0], loads), 0, part);
-            if part == 0 {
+            // A hub at rest (the common case) adds nothing: skipped, but for the sign of a zero.
+            let zero = C::new(0.0, 0.0);
+            if part == 0 && (loads.hub != zero || RAMP && loads.hub_change != zero) {
                 add_hub_load(&mut first, table, loads, RAMP);
             }
             sums.add::<false>(&first, &weights[0], part);
