@@ -830,7 +830,6 @@ impl RingTire {
             self.before_rebase.copy_from(&self.state);
         }
         self.prepare_step(h, start.omega);
-        let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
         let hub = self.hub_load(start.hub_acceleration);
         let loads = if ramped {
             StepLoads {
@@ -864,6 +863,7 @@ impl RingTire {
             advance(self.kernel, &self.state, &mut self.next, tables, &loads)
         };
         let contact = ContactDeformation { w: sums.w, v: sums.v, dw: sums.dw };
+        let ring_angle = wrap_angle(self.ring_angle + start.omega * h);
         let axle = self.axle_load_of(&self.next);
         // x * 0 is 0 for finite x and NaN otherwise: one test for the contact sums and the
         // axle load together, made once the kernel's two variants have joined (a flag of each
