@@ -1016,12 +1016,13 @@ pub(crate) fn advance_loaded(
     state: &ModalState,
     next: &mut ModalState,
     tables: (&StepTable, &OutputTable, &Basis),
-    loads: &StepLoads,
+    loads: StepLoads,
     points: &ModalLoads,
 ) -> StepSums {
+    // The loads by value: a reference would keep the plain step's loads in memory too.
     match kernel {
-        KernelVariant::Baseline => advance_loaded_baseline(state, next, tables, loads, points),
-        KernelVariant::Wide => StepSums::of_lanes(&v3::advance_loaded_wide(state, next, tables, loads, points)),
+        KernelVariant::Baseline => advance_loaded_baseline(state, next, tables, &loads, points),
+        KernelVariant::Wide => StepSums::of_lanes(&v3::advance_loaded_wide(state, next, tables, &loads, points)),
     }
 }
 

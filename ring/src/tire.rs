@@ -858,7 +858,7 @@ impl RingTire {
             }
         };
         let sums = if away {
-            advance_loaded(self.kernel, &self.state, &mut self.next, tables, &loads, &self.point_modal_loads)
+            advance_loaded(self.kernel, &self.state, &mut self.next, tables, loads, &self.point_modal_loads)
         } else {
             advance(self.kernel, &self.state, &mut self.next, tables, &loads)
         };
