@@ -87,6 +87,12 @@ impl Workspace {
         }
     }
 
+    /// Puts back the first guess of the next solve, as [`Self::active`] gave it for these
+    /// points (the factors kept: they are reused only for the maps they were made of).
+    pub fn restore_active(&mut self, active: &[bool]) {
+        self.active.copy_from_slice(active);
+    }
+
     /// Sets the first guess of the next solve.
     pub fn set_active(&mut self, active: &[bool]) {
         *self = Self::with_points(active.len());

@@ -222,6 +222,9 @@ pub struct RoadTire<R, S> {
     buffers: Buffers,
     work: Workspace,
     outputs: PatchOutputs,
+    /// The solver's active set at the start of the step, put back with the outputs if a later
+    /// substep fails (storage reused).
+    active_at_step_start: Vec<bool>,
 }
 
 impl<R: PatchRing, S: Surface> RoadTire<R, S> {
@@ -245,6 +248,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             influence_key: None,
             buffers: Buffers::with_points(k),
             work: Workspace::with_points(k),
+            active_at_step_start: Vec::with_capacity(k),
             outputs: PatchOutputs::default(),
         })
     }
@@ -329,12 +333,19 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         let start = self.hub;
         self.ring.set_motion(self.omega, start.ax, start.az).map_err(RoadTireError::Ring)?;
         self.ring.checkpoint();
+        // The substeps that succeed before one fails leave the outputs and the first guess of
+        // the next solve: both are put back with the ring.
+        let outputs = self.outputs;
+        self.active_at_step_start.clear();
+        self.active_at_step_start.extend_from_slice(self.work.active());
         let mut unconverged = 0;
         for s in 1..=count as usize {
             match self.substep(h, &start.advanced(h * s as f64)) {
                 Ok(report) => unconverged += usize::from(!report.converged),
                 Err(e) => {
                     self.ring.rollback();
+                    self.outputs = outputs;
+                    self.work.restore_active(&self.active_at_step_start);
                     return Err(e);
                 }
             }
@@ -656,6 +667,9 @@ mod tests {
         state: [f64; 4],
         saved: [f64; 4],
         accel: [f64; 2],
+        /// Loaded steps taken, and the one that fails (to test a refused step).
+        loaded_steps: usize,
+        failing_step: Option<usize>,
     }
 
     const M: f64 = 3.3;
@@ -738,6 +752,10 @@ mod tests {
             }
         }
         fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String> {
+            self.loaded_steps += 1;
+            if self.failing_step == Some(self.loaded_steps) {
+                return Err("a failure on purpose".into());
+            }
             self.state = self.advance(h, Self::force(angles, radial, tangential));
             Ok(())
         }
@@ -813,6 +831,36 @@ mod tests {
         settle(&mut tire, 500);
         let fz = static_road_force(&params, 0.295);
         assert!((tire.outputs().fz - fz).abs() < 1e-6 * fz, "{} vs {fz}", tire.outputs().fz);
+    }
+
+    #[test]
+    fn a_step_refused_at_a_later_substep_leaves_no_trace() {
+        // Two tires run alike; the ring of one fails at the third of a step's four substeps,
+        // when the patch is growing (the hub moving down into the road).
+        let params = ContactParameters { points: 41, ..Default::default() };
+        let hub = HubMotion { z: 0.295, vz: -2.0, ..Default::default() };
+        let mut tires = [(); 2].map(|()| {
+            let mut tire = RoadTire::new(RigidRing::default(), FlatRoad, params).unwrap();
+            tire.set_hub(hub).unwrap();
+            settle(&mut tire, 3);
+            tire
+        });
+        let [refused, plain] = &mut tires;
+        let before = (refused.saved_patch(), refused.ring.state);
+        refused.ring.failing_step = Some(refused.ring.loaded_steps + 3);
+        assert!(matches!(refused.step(4.0 * params.substep), Err(RoadTireError::Ring(_))));
+        assert_eq!((refused.saved_patch(), refused.ring.state), before);
+        // The patch did change over the first two substeps (else this test shows nothing).
+        let mut probe = RoadTire::new(RigidRing::default(), FlatRoad, params).unwrap();
+        probe.set_hub(hub).unwrap();
+        settle(&mut probe, 3);
+        probe.step(2.0 * params.substep).unwrap();
+        assert_ne!(probe.saved_patch(), before.0);
+        // The step taken again: both tires alike, to the bit.
+        for tire in [&mut *refused, &mut *plain] {
+            tire.step(4.0 * params.substep).unwrap();
+        }
+        assert_eq!((refused.saved_patch(), refused.ring.state), (plain.saved_patch(), plain.ring.state));
     }
 
     #[test]
