@@ -18,11 +18,8 @@ pub enum Binding {
     ContactAngle,
     Gravity,
     InitEquilibrium,
-    Omega,
-    ContactFz,
-    ContactFx,
-    HubAx,
-    HubAz,
+    /// An input of the core, set in its [`ref_ring::StepInputs`].
+    Input(ref_ring::Input),
     /// A scalar output of the core, read from [`ref_ring::RingTire::scalar_outputs`].
     Scalar(ScalarOutput),
     /// ring.w[k + 1], at contact.phi + 2 pi k / 72.
@@ -97,15 +94,21 @@ pub fn variables_with_parameters(d: &ref_ring::TireParameters) -> Vec<Variable> 
     let equilibrium_text = "Start in the steady state under the start inputs instead of at rest";
     t.push("init.equilibrium", Parameter, Kind::Boolean { start: false }, B::InitEquilibrium, equilibrium_text);
     let omega_text = "Wheel spin, positive = rolling forward";
-    t.push("omega", Input, real("rad/s", Some(paper.omega)), B::Omega, omega_text);
+    t.push("omega", Input, real("rad/s", Some(paper.omega)), B::Input(ref_ring::Input::Omega), omega_text);
     let fz_text = "Radial contact force at contact.phi, positive when the road pushes the tread toward the hub";
-    t.push("contact.Fz", Input, real("N", Some(paper.contact_fz)), B::ContactFz, fz_text);
+    t.push("contact.Fz", Input, real("N", Some(paper.contact_fz)), B::Input(ref_ring::Input::ContactFz), fz_text);
     let fx_text = "Tangential contact force at contact.phi along the ring's tangent, positive forward \
                    (+x at contact.phi = 0)";
-    t.push("contact.Fx", Input, real("N", Some(paper.contact_fx)), B::ContactFx, fx_text);
+    t.push("contact.Fx", Input, real("N", Some(paper.contact_fx)), B::Input(ref_ring::Input::ContactFx), fx_text);
     let ax_text = "Hub acceleration, x forward (ISO 8855)";
-    t.push("hub.ax", Input, real("m/s2", Some(paper.hub_ax)), B::HubAx, ax_text);
-    t.push("hub.az", Input, real("m/s2", Some(paper.hub_az)), B::HubAz, "Hub acceleration, z up (ISO 8855)");
+    t.push("hub.ax", Input, real("m/s2", Some(paper.hub_ax)), B::Input(ref_ring::Input::HubAx), ax_text);
+    t.push(
+        "hub.az",
+        Input,
+        real("m/s2", Some(paper.hub_az)),
+        B::Input(ref_ring::Input::HubAz),
+        "Hub acceleration, z up (ISO 8855)",
+    );
     // Outputs are functions of the state alone (inputs act through the next step): no dependencies.
     let output = |unit| real(unit, None);
     t.push(

@@ -90,7 +90,7 @@ impl Inputs {
 }
 
 /// One field of [`Inputs`], numbered by its place there ([`Self::number`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[repr(u8)]
 pub enum Input {
     Omega = 2,

@@ -236,11 +236,7 @@ impl TireModel {
                 q.spec().get(p).unwrap_or(f64::NAN)
             }
             Binding::Gravity => self.step_inputs().gravity(),
-            Binding::Omega => i.omega,
-            Binding::ContactFz => i.contact_fz,
-            Binding::ContactFx => i.contact_fx,
-            Binding::HubAx => i.hub_ax,
-            Binding::HubAz => i.hub_az,
+            Binding::Input(input) => i.get(input),
             Binding::OmegaCritical => modal::critical_speed(p).unwrap_or(f64::INFINITY),
             _ => return Err(var.not_of_type("Real")),
         })
@@ -319,11 +315,7 @@ fn step_message(communication_point: f64, e: &TireError) -> String {
 #[inline]
 fn input_of(binding: Binding) -> Option<Input> {
     match binding {
-        Binding::Omega => Some(Input::Omega),
-        Binding::ContactFz => Some(Input::ContactFz),
-        Binding::ContactFx => Some(Input::ContactFx),
-        Binding::HubAx => Some(Input::HubAx),
-        Binding::HubAz => Some(Input::HubAz),
+        Binding::Input(input) => Some(input),
         _ => None,
     }
 }
@@ -484,16 +476,7 @@ impl FmuModel for TireModel {
     fn may_refuse(var: &Variable) -> bool {
         match var.binding {
             Binding::Parameter(p) => p.spec().integer_range().is_none(),
-            binding => !matches!(
-                binding,
-                Binding::Omega
-                    | Binding::ContactFz
-                    | Binding::ContactFx
-                    | Binding::HubAx
-                    | Binding::HubAz
-                    | Binding::Propagator
-                    | Binding::InitEquilibrium
-            ),
+            binding => !matches!(binding, Binding::Input(_) | Binding::Propagator | Binding::InitEquilibrium),
         }
     }
 
