@@ -299,10 +299,7 @@ pub struct RingTire {
     /// Omega (paper frame) of the last step: the ring speed the state moves with.
     ring_speed: f64,
     critical_speed: Option<f64>,
-    /// e^{i phi0}.
-    contact_rotor: C,
-    /// The hub load per unit hub acceleration, i m_1 e^{-i phi0} (see [`Self::hub_load`]), set
-    /// with the models.
+    /// The hub load per unit hub acceleration, i m_1 e^{-i phi0} (see [`Self::hub_load`]).
     hub_gain: C,
     /// The inputs, their rates and gravity: the one copy.
     drive: StepInputs,
@@ -495,8 +492,7 @@ impl RingTire {
             ring_angle: 0.0,
             ring_speed: 0.0,
             critical_speed: critical_speed(&params),
-            contact_rotor: C::from_polar(1.0, params.contact_angle),
-            hub_gain: C::new(0.0, 0.0),
+            hub_gain: I * super::modal::modal_mass(&params, 1) * C::from_polar(1.0, params.contact_angle).conj(),
             drive: StepInputs::default(),
             point_loads: Vec::new(),
             point_rotors: Vec::new(),
@@ -617,7 +613,6 @@ impl RingTire {
             let g = model.generator();
             self.output_weights.set(n, g[(0, 0)], g[(0, 1)], omega_paper, &self.basis);
         }
-        self.hub_gain = I * self.models[1].mass() * self.contact_rotor.conj();
         self.models_omega = omega_paper;
         self.steps_key = None;
     }
