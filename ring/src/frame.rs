@@ -112,14 +112,7 @@ impl Input {
     /// The input of a [`Self::number`]; None past the last.
     #[inline]
     pub fn of_number(number: u8) -> Option<Input> {
-        Some(match number {
-            0 => Input::ContactFz,
-            1 => Input::HubAx,
-            2 => Input::Omega,
-            3 => Input::ContactFx,
-            4 => Input::HubAz,
-            _ => return None,
-        })
+        Input::ALL.into_iter().find(|input| input.number() == number)
     }
 }
 
