@@ -98,7 +98,7 @@ pub const AXLE_FZ_START: f64 = 3237.3;
 /// Start value of the input `contact.w`: the default tire's static contact.w under the default
 /// quarter car, -9.523038 mm (the tire's `init.equilibrium` with `propagator` = 2, `gravity` =
 /// 9.81, `omega` = 60 and `contact.Fz` = `contact.Fz0` gives -9.5230378e-3 m; the root crate's
-/// tests/cosim_fmus.rs checks it to 1 nm, 3.5 mN of contact force). A master that propagates the
+/// fmu-build/tests/cosim_fmus.rs checks it to 1 nm, 3.5 mN of contact force). A master that propagates the
 /// tire's contact.w during initialization overrides it.
 pub const CONTACT_W_START: f64 = -0.009523038;
 

@@ -25,7 +25,7 @@ struct Slave {
 
 impl Slave {
     fn import(file: &str) -> Fmi2Import {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu").join(file);
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmu").join(file);
         assert!(
             path.exists(),
             "{} is missing: run `cargo run --release -p fmu-build` and `cargo run --release -p fmu-build -- --model \

@@ -14,7 +14,7 @@ fn vr(name: &str) -> u32 {
 
 #[test]
 fn packaged_fmu_runs_the_paper_case_like_the_core() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/ref_tire.fmu");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/ref_tire.fmu");
     assert!(path.exists(), "{} is missing: run `cargo run --release -p fmu-build` first", path.display());
     let import: Fmi2Import = fmi::import::from_path(&path).expect("import the FMU");
     assert_eq!(import.model_description().model_name, "RefTire");

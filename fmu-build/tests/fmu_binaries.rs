@@ -6,9 +6,9 @@
 //!   x86-64 Linux from glibc 2.17 on.
 //! - fmu-build is reproducible: after a rebuild of the binary (its crate's source touched) it
 //!   writes the same bytes, and neither the binary nor modelDescription.xml holds a path of this
-//!   machine or a time. Cost: two release rebuilds of each FMU crate (for the host, its describe
-//!   binary, and for the FMU), dependencies cached: 207 s for both models on a 2-core machine
-//!   shared with other builds (load 17).
+//!   machine or a time. A model built alone gives the bytes of target/fmu, where scripts/test.sh
+//!   builds every model in one call (`--model` several times). Cost: two release rebuilds of each
+//!   FMU crate (for the host, its describe binary, and for the FMU), dependencies cached.
 
 use std::collections::BTreeMap;
 use std::fs::{self, File};
@@ -23,8 +23,9 @@ use object::read::elf::{FileHeader, Sym};
 /// The newest glibc whose symbol versions a packed binary may need.
 const NEWEST_GLIBC: [u32; 2] = [2, 17];
 
+/// The workspace root (`fmu-build/..`).
 fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-build sits in the workspace")
 }
 
 fn target_dir() -> PathBuf {
@@ -214,11 +215,19 @@ fn fmu_build_writes_the_same_bytes_after_a_rebuild() {
         .flatten()
         .filter(|p| p.components().count() > 1)
         .collect();
-    for (model, crate_root, library) in
-        [("ref-tire", "src/lib.rs", "ref_tire"), ("quarter-car", "quarter-car-fmu/src/lib.rs", "quarter_car_fmu")]
-    {
+    for (model, crate_root, library, id) in [
+        ("ref-tire", "src/lib.rs", "ref_tire", "ref_tire"),
+        ("quarter-car", "quarter-car-fmu/src/lib.rs", "quarter_car_fmu", "quarter_car"),
+    ] {
         let (first, second) = (tmp.path().join(format!("{model}-1.fmu")), tmp.path().join(format!("{model}-2.fmu")));
         fmu_build(model, &first);
+        let together = target_dir().join("fmu").join(format!("{id}.fmu"));
+        assert!(
+            fs::read(&first).unwrap() == fs::read(&together).unwrap_or_else(|e| panic!("{}: {e}", together.display())),
+            "{model}: built alone, the FMU differs from {} (built with the other models by scripts/test.sh; rebuild \
+             it if the sources changed since)",
+            together.display()
+        );
         let library = target_dir().join("x86_64-unknown-linux-gnu/release").join(format!("lib{library}.so"));
         let built = modified(&library);
         {
