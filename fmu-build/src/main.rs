@@ -2,7 +2,9 @@
 //!
 //! - `cargo run --release -p fmu-build`: build the tire's cdylib for linux64 (glibc 2.17, with
 //!   cargo-zigbuild), pack `target/fmu/ref_tire.fmu`, print its path last. `-- --model <NAME>`
-//!   packs another model of [`MODELS`] instead (`target/fmu/<modelIdentifier>.fmu`).
+//!   packs another model of [`MODELS`] instead (`target/fmu/<modelIdentifier>.fmu`); `--model`
+//!   given several times packs each, their binaries built by one cargo call (the same bytes as
+//!   alone: `fmu-build/tests/fmu_binaries.rs`).
 //! - `cargo run -p fmu-build -- --write-generated`: rewrite every model's
 //!   `modelDescription/modelDescription.xml` and the variable table of its README (or only those of
 //!   `--model`), then exit.
@@ -104,9 +106,10 @@ fn model_names() -> impl Iterator<Item = &'static str> {
 #[derive(Parser, Debug)]
 #[command(version, about)]
 struct Cli {
-    /// The model to pack [default: ref-tire]; with --write-generated, the only one to write.
+    /// The model to pack [default: ref-tire]; with --write-generated, the only one to write. May be
+    /// given several times.
     #[arg(long, value_name = "NAME", value_parser = PossibleValuesParser::new(model_names()))]
-    model: Option<String>,
+    model: Vec<String>,
     /// Rewrite modelDescription/modelDescription.xml and the README's variable table, then exit.
     #[arg(long)]
     write_generated: bool,
@@ -127,11 +130,13 @@ type Result<T> = std::result::Result<T, String>;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let chosen = MODELS.iter().find(|m| Some(m.name) == cli.model.as_deref());
+    let chosen: Vec<&Model> = MODELS.iter().filter(|m| cli.model.iter().any(|name| name == m.name)).collect();
     let result = if cli.write_generated {
-        chosen.map_or(MODELS, std::slice::from_ref).iter().try_for_each(|m| write_generated(m, !cli.no_build))
+        let models = if chosen.is_empty() { MODELS.iter().collect() } else { chosen };
+        models.into_iter().try_for_each(|m| write_generated(m, !cli.no_build))
     } else {
-        build_fmu(chosen.unwrap_or(&MODELS[0]), !cli.no_build, cli.params.as_deref(), cli.out)
+        let models = if chosen.is_empty() { vec![&MODELS[0]] } else { chosen };
+        build_fmus(&models, !cli.no_build, cli.params.as_deref(), cli.out)
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -160,7 +165,7 @@ fn write_generated(model: &Model, build: bool) -> Result<()> {
     let root = workspace_root();
     let target = target_dir(&root)?;
     if build {
-        build_describe(&root, model)?;
+        build_describe(&root, &[model])?;
     }
     let committed = describe(&target, model, None)?.committed;
     let md = committed_model_description(&root, model);
@@ -205,19 +210,22 @@ fn target_dir(root: &Path) -> Result<PathBuf> {
         .ok_or_else(|| "`cargo metadata` reported no target_directory".to_owned())
 }
 
-/// `cargo build --release -p <package> --bin <describe>`, for the host.
-fn build_describe(root: &Path, model: &Model) -> Result<()> {
-    let (package, bin) = (model.package, model.describe);
-    eprintln!("fmu-build: cargo build --release -p {package} --bin {bin}");
+/// `cargo build --release -p <package> --bin <describe>` of each model, in one call, for the host.
+fn build_describe(root: &Path, models: &[&Model]) -> Result<()> {
+    let mut args = vec!["build", "--release"];
+    for model in models {
+        args.extend(["-p", model.package, "--bin", model.describe]);
+    }
+    let shown = args.join(" ");
+    eprintln!("fmu-build: cargo {shown}");
     let status = Command::new(cargo())
-        .args(["build", "--release", "-p", package, "--bin", bin, "--manifest-path"])
+        .args(&args)
+        .arg("--manifest-path")
         .arg(root.join("Cargo.toml"))
         .status()
         .map_err(|e| format!("running `{} build`: {e}", cargo()))?;
     if !status.success() {
-        return Err(format!(
-            "`cargo build --release -p {package} --bin {bin}` failed ({status}); see the errors above"
-        ));
+        return Err(format!("`cargo {shown}` failed ({status}); see the errors above"));
     }
     Ok(())
 }
@@ -323,17 +331,21 @@ fn encoded_rustflags(encoded: Option<OsString>, plain: Option<OsString>, extra: 
     Ok(encoded)
 }
 
-/// `cargo-zigbuild zigbuild --release -p <package> --lib --target x86_64-unknown-linux-gnu.2.17`,
-/// with the paths remapped.
-fn build_library(root: &Path, target: &Path, package: &str) -> Result<()> {
+/// `cargo-zigbuild zigbuild --release -p <package>... --lib --target x86_64-unknown-linux-gnu.2.17`
+/// of each model, in one call, with the paths remapped.
+fn build_libraries(root: &Path, target: &Path, models: &[&Model]) -> Result<()> {
     let (zigbuild, path) = cargo_zigbuild(root)?;
     let env = |name| std::env::var_os(name);
     let extra: Vec<OsString> = CODEGEN_FLAGS.iter().map(OsString::from).chain(remap_flags(root, target)).collect();
     let rustflags = encoded_rustflags(env("CARGO_ENCODED_RUSTFLAGS"), env("RUSTFLAGS"), &extra)?;
-    eprintln!("fmu-build: cargo-zigbuild zigbuild --release -p {package} --lib --target {ZIG_TARGET}");
+    let packages: Vec<&str> = models.iter().flat_map(|m| ["-p", m.package]).collect();
+    let package = packages.join(" ");
+    eprintln!("fmu-build: cargo-zigbuild zigbuild --release {package} --lib --target {ZIG_TARGET}");
     let mut command = Command::new(&zigbuild);
     command
-        .args(["zigbuild", "--release", "-p", package, "--lib", "--target", ZIG_TARGET, "--manifest-path"])
+        .args(["zigbuild", "--release"])
+        .args(&packages)
+        .args(["--lib", "--target", ZIG_TARGET, "--manifest-path"])
         .arg(root.join("Cargo.toml"))
         .env("PATH", path)
         .env("CARGO_ENCODED_RUSTFLAGS", rustflags)
@@ -347,7 +359,7 @@ fn build_library(root: &Path, target: &Path, package: &str) -> Result<()> {
     let status = command.status().map_err(|e| format!("running {}: {e}; {INSTALL_ZIGBUILD}", zigbuild.display()))?;
     if !status.success() {
         return Err(format!(
-            "`cargo-zigbuild zigbuild --release -p {package} --lib --target {ZIG_TARGET}` failed ({status}); see the \
+            "`cargo-zigbuild zigbuild --release {package} --lib --target {ZIG_TARGET}` failed ({status}); see the \
              errors above (without zig: {INSTALL_ZIGBUILD})"
         ));
     }
@@ -380,24 +392,44 @@ fn params_folder(path: &Path) -> String {
     stem.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect()
 }
 
-fn build_fmu(model: &Model, build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result<()> {
+/// Builds the models' describe binaries and libraries (unless `build` is false), then packs each.
+fn build_fmus(models: &[&Model], build: bool, params: Option<&Path>, out: Option<PathBuf>) -> Result<()> {
+    if models.len() > 1 && (params.is_some() || out.is_some()) {
+        return Err("--params and --out take one model".into());
+    }
     let root = workspace_root();
     let target = target_dir(&root)?;
     if build {
-        build_describe(&root, model)?;
+        build_describe(&root, models)?;
     }
-    let description = describe(&target, model, params)?;
-    let id = &description.model_identifier;
+    // Described before the long build, so that a bad parameter file is refused at once.
+    let descriptions = models.iter().map(|model| describe(&target, model, params)).collect::<Result<Vec<_>>>()?;
     if build {
-        build_library(&root, &target, model.package)?;
+        build_libraries(&root, &target, models)?;
     }
+    models
+        .iter()
+        .zip(descriptions)
+        .try_for_each(|(model, description)| pack_fmu(&root, &target, model, description, params, out.clone()))
+}
+
+/// Packs the model's FMU from its description and its built library.
+fn pack_fmu(
+    root: &Path,
+    target: &Path,
+    model: &Model,
+    description: Description,
+    params: Option<&Path>,
+    out: Option<PathBuf>,
+) -> Result<()> {
+    let id = &description.model_identifier;
     let library = target.join(TARGET).join("release").join(format!("lib{}.so", model.library));
     let binary = fs::read(&library).map_err(|e| {
         let package = model.package;
         format!("reading {} ({e}); build it with fmu-build without --no-build, or `cargo zigbuild --release -p {package} --lib --target {ZIG_TARGET}`", library.display())
     })?;
 
-    let committed = committed_model_description(&root, model);
+    let committed = committed_model_description(root, model);
     if fs::read_to_string(&committed).ok().as_deref() != Some(description.committed.model_description.as_str()) {
         eprintln!(
             "fmu-build: warning: {} is stale; run `cargo run -p fmu-build -- --write-generated`",
