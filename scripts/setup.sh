@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing: Debian's libclang-dev (bindgen in fmi-sys needs it), valgrind, and the pinned
-# Python venv (.venv, from requirements.txt; it holds cargo-zigbuild and zig, with which fmu-build links
-# the FMUs' binaries for glibc 2.17). Safe to run again: it does nothing when all is there.
+# Python venv (.venv, from requirements.txt, with scripts/reftire installed from pyproject.toml; it holds
+# cargo-zigbuild and zig, with which fmu-build links the FMUs' binaries for glibc 2.17). Safe to run
+# again: it does nothing when all is there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,10 +20,21 @@ if ! command -v valgrind >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq valgrind >/dev/null
 fi
 
+# The venv holds the pinned packages and this checkout's scripts/reftire, installed in editable mode
+# (pyproject.toml), so that every process started from it imports the package: the ride study's dask
+# scheduler and workers among them. Nothing to do when the venv was made from these requirements.txt
+# and pyproject.toml (.venv/.requirements holds both) and its reftire is this checkout's.
 venv=.venv
-if [ ! -x "$venv/bin/python" ] || ! cmp -s requirements.txt "$venv/.requirements"; then
+stamp() { cat requirements.txt pyproject.toml; }
+reftire_here() {
+  [ "$("$venv/bin/python" -I -c 'import reftire; print(reftire.__file__)' 2>/dev/null)" = "$PWD/scripts/reftire/__init__.py" ]
+}
+if [ ! -x "$venv/bin/python" ] || ! stamp | cmp -s - "$venv/.requirements" || ! reftire_here; then
   echo "setup: creating the Python venv in $venv"
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check -r requirements.txt
-  cp requirements.txt "$venv/.requirements"
+  # The pinned setuptools of requirements.txt builds it: no other download.
+  "$venv/bin/pip" install -q --disable-pip-version-check --no-build-isolation --no-deps -e .
+  reftire_here || { echo "setup: $venv does not import scripts/reftire of $PWD" >&2; exit 1; }
+  stamp >"$venv/.requirements"
 fi
