@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The half-car system (the half-car FMU on two instances of the road-mode tire FMU) as system
 files, from one source of truth.
 
@@ -22,13 +21,13 @@ tires' static deflections (front/rear.tire.static_deflection), and each tire set
 under the hub height it starts at (init.equilibrium). The deflections are the road tire's, not the
 half car's point-load estimates: the hub height at which the settled tire's axle.Fz equals the
 car's static axle force (front/rear.axle.Fz0), solved with the tire FMU (`static_deflection` in
-scripts/ride_study.py; tests/python/test_ride.py checks the constants below against it). The
+reftire.ride; tests/python/test_ride.py checks the constants below against it). The
 tires' input start values are the car's outputs at that equilibrium (hub.x = body.a and -body.b,
 hub.z = ring.r - deflection, hub.vx = speed, omega = speed / ring.r), so the tires settle at the
 right height whatever the master propagates during initialization.
 
-`components(...)` gives the same description for another speed, road or tire: scripts/ride_study.py
-runs every point of its grid from it.
+`components(...)` gives the same description for another speed, road or tire: the ride study
+(reftire.ride_study) runs every point of its grid from it. scripts/half_car_system.py is the command.
 """
 
 from __future__ import annotations
@@ -37,12 +36,10 @@ import math
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from reftire import ride  # noqa: E402
-from reftire.fmu import half_car_description, road_tire_description  # noqa: E402
-from reftire.system import Components, System  # noqa: E402
+from . import ride
+from .fmu import ROOT, half_car_description, road_tire_description
+from .system import Components, System
 
-ROOT = Path(__file__).resolve().parent.parent
 SYSTEM_DIR = ROOT / "systems" / "half-car"
 FMU_DIR = ROOT / "target" / "fmu"
 SSP_OUT = ROOT / "target" / "ssp" / "half_car.ssp"

@@ -232,7 +232,7 @@ def static_deflection(tire_fmu: Path, axle_force: float, tire: dict | None = Non
 def run(setup: RideSetup, components: dict, record_inputs: bool = False, car_outputs: Sequence[str] = ()
         ) -> dict[str, np.ndarray]:
     """One run from 0 to setup.stop. components: the system's {name: (fmu, {variable: (type,
-    value)})} (scripts/half_car_system.py `components`). Returns {"time": t_k, k = 0 .. n, and each
+    value)})} (reftire.half_car_system `components`). Returns {"time": t_k, k = 0 .. n, and each
     SERIES}, and "car.<name>" for each of car_outputs; with record_inputs also "<tire>.<input>"
     (what was set on each tire before each step), "<tire>.init_inputs" (the hub inputs set in
     Initialization Mode, in the order of HUB_SIGNALS + omega) and "<tire>.<output>" for TIRE_OUTPUTS

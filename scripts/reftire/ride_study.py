@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The ride study: the half car on two road-mode REF tires over ISO 8608 random roads, for every
 speed, road class and tire parameter file, with the ISO 2631-1 comfort metrics (docs/ride.md).
 
@@ -9,21 +8,26 @@ Each run: the road of its class (`ref-tire road --class C --length L --spacing 0
 shifted to start --lead-in metres ahead of the front hub behind a flat lead-in, under both tires;
 the half-car FMU and two instances of the road-tire FMU from the static equilibrium (the tire's
 static deflections solved with the tire FMU for each variant), stepped at H = --step by fmpy in the
-worker process (scripts/reftire/ride.py) until the front hub reaches the road's end. The metrics
-are taken from the moment the front wheel leaves the lead-in.
+worker process (reftire.ride) until the front hub reaches the road's end. The metrics are taken
+from the moment the front wheel leaves the lead-in.
 
 Where it runs:
   (default)                  a dask.distributed LocalCluster of --workers processes, started here
-  --scheduler tcp://HOST:8786  an existing cluster: its workers need this checkout's scripts/ on
-                               their PYTHONPATH and the FMUs at the same paths (docs/ride.md)
+  --scheduler tcp://HOST:8786  an existing cluster: its scheduler and workers started from the
+                               venv that scripts/setup.sh makes (it holds this package), the FMUs
+                               at the same paths on every machine (docs/ride.md)
   --serial                   in this process, no dask
 
-Writes into --out: ride.csv (one row per run, in grid order: speed, road_class, variant, seed,
+The arguments are checked before anything runs. Writes into --out (target/ride-study unless
+given): ride.csv (one row per run, in grid order: speed, road_class, variant, seed,
 wk_rms, we_rms, vdv, crest, peak_axle_Fz_front, peak_axle_Fz_rear, error), runs/<run>.csv (time,
 seat_az, pitch_acc, axle_Fz_front, axle_Fz_rear), roads/ (the roads as run), timing.csv (wall time
 per run), ride_wk_rms.png (a_w against speed) and ride_psd.png (PSD of the seat acceleration). A
 run that fails has its error in ride.csv and the study goes on; a run whose worker dies is retried
-(--retries) on another worker.
+(--retries) on another worker. The exit status is 1 when any run failed.
+
+scripts/ride_study.py is the command; the tasks that dask sends are this module's run_task, which
+the scheduler and workers import from the installed package.
 """
 
 from __future__ import annotations
@@ -42,14 +46,17 @@ from pathlib import Path
 
 import numpy as np
 
-SCRIPTS = Path(__file__).resolve().parent
-sys.path.insert(0, str(SCRIPTS))
-import half_car_system as hs  # noqa: E402
-from reftire import ride  # noqa: E402
-from reftire.fmu import log, road_tire_description  # noqa: E402
+from . import comfort, ride
+from . import half_car_system as hs
+from .fmu import ROOT, log, road_tire_description
 
-ROOT = SCRIPTS.parent
 CLI = ROOT / "target" / "release" / "ref-tire"
+# The default --out: not results/ride, which the main job writes.
+OUT = ROOT / "target" / "ride-study"
+CLASSES = "ABCDEFGH"  # ISO 8608
+# The metrics' weighting filters need a sampling rate above twice their band-limiting frequency
+# f2 (100 Hz for Wk and We, reftire.comfort.weight): the communication step must be below this.
+MAX_STEP = 1.0 / (2.0 * max(comfort.WK.f2, comfort.WE.f2))
 COLUMNS = ["speed", "road_class", "variant", "seed", "wk_rms", "we_rms", "vdv", "crest", "peak_axle_Fz_front",
            "peak_axle_Fz_rear", "error"]
 METRICS = COLUMNS[4:10]
@@ -156,15 +163,18 @@ def read_variant(cli: Path, path: Path) -> dict[str, tuple[str, object]]:
 
 
 def tasks(args, cli: Path, out: Path) -> list[dict]:
-    """One task per point of the grid, in grid order (speed, class, variant)."""
+    """One task per point of the grid, in grid order (speed, class, variant). A road that the
+    generator refuses ends the study here, before any run (the arguments are wrong); a variant that
+    cannot be read or solved becomes the error of its runs."""
     roads_dir = out / "roads"
     roads_dir.mkdir(parents=True, exist_ok=True)
-    roads: dict[str, tuple[str, float] | str] = {}
+    roads: dict[str, tuple[str, float]] = {}
     for c in args.classes:
         try:
             roads[c] = make_road(cli, c, args.length, args.spacing, args.seed, args.lead_in, roads_dir)
         except (ValueError, OSError) as e:
-            roads[c] = f"road class {c}: {e}"
+            raise SystemExit(f"ride_study: the class {c} road: {e}") from None
+        (roads_dir / f"ride_{c}_{args.length:g}m_seed{args.seed}.csv").write_text(roads[c][0])
     variants: dict[str, dict | str] = {}
     if not args.variants:
         variants[DEFAULT_VARIANT] = {}
@@ -191,12 +201,10 @@ def tasks(args, cli: Path, out: Path) -> list[dict]:
             for name, tire in variants.items():
                 point = Point(v, c, name, args.seed)
                 task = {"point": point, "name": point.name}
-                road = roads[c]
-                error = next((e for e in (road, statics[name]) if isinstance(e, str)), None)
-                if error:
-                    task["error"] = error
+                if isinstance(statics[name], str):
+                    task["error"] = statics[name]
                 else:
-                    text, length = road
+                    text, length = roads[c]
                     task.update(
                         road_text=text,
                         components=hs.components(speed=v, road_file="", deflection=statics[name], tire=tire,
@@ -209,9 +217,6 @@ def tasks(args, cli: Path, out: Path) -> list[dict]:
                         t_start=args.lead_in / v,
                     )
                 out_tasks.append(task)
-    for c, road in roads.items():
-        if not isinstance(road, str):
-            (roads_dir / f"ride_{c}_{args.length:g}m_seed{args.seed}.csv").write_text(road[0])
     return out_tasks
 
 
@@ -279,21 +284,35 @@ def run_dask(items: list[dict], client, retries: int, progress) -> list[dict]:
         except Exception as e:  # the task failed on every try (e.g. its workers kept dying)
             p = items[i]["point"]
             results[i] = {"row": {"speed": p.speed, "road_class": p.road_class, "variant": p.variant,
-                                  "seed": p.seed, "error": f"{type(e).__name__}: {e}"},
+                                  "seed": p.seed, "error": " ".join(f"{type(e).__name__}: {e}".split())},
                           "series": None, "seconds": math.nan}
         progress()
     return results  # type: ignore[return-value]
 
 
 def local_cluster(workers: int):
-    """A LocalCluster of `workers` single-threaded worker processes that can import scripts/."""
+    """A LocalCluster of `workers` single-threaded worker processes (they import this package from
+    the venv, as the client does)."""
     from dask.distributed import Client, LocalCluster
 
-    path = os.environ.get("PYTHONPATH", "")
-    if str(SCRIPTS) not in path.split(os.pathsep):
-        os.environ["PYTHONPATH"] = os.pathsep.join([str(SCRIPTS), path]) if path else str(SCRIPTS)
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
     return cluster, Client(cluster)
+
+
+def connect(address: str, timeout: float = 60.0):
+    """A client of the scheduler at `address` that has at least one worker."""
+    from dask.distributed import Client
+
+    try:
+        client = Client(address, timeout=timeout)
+    except (OSError, TimeoutError) as e:
+        raise SystemExit(f"ride_study: --scheduler {address}: cannot connect ({e})") from None
+    try:
+        client.wait_for_workers(1, timeout=timeout)
+    except TimeoutError:
+        client.close()
+        raise SystemExit(f"ride_study: --scheduler {address}: no worker joined in {timeout:g} s") from None
+    return client
 
 
 # --------------------------------------------------------------------------------------------
@@ -326,7 +345,7 @@ def plot(out: Path, results: list[dict], t_start: Callable[[float], float]) -> l
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from reftire.plot import finish
+    from .plot import finish
 
     ok = [r for r in results if not r["row"]["error"]]
     written = []
@@ -389,36 +408,67 @@ def floats(text: str) -> list[float]:
         raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of numbers") from None
     if not values or not all(math.isfinite(v) and v > 0 for v in values):
         raise argparse.ArgumentTypeError(f"{text!r}: every speed must be finite and > 0")
+    if len(set(values)) != len(values):
+        raise argparse.ArgumentTypeError(f"{text!r}: a speed is given twice")
     return values
 
 
-def names(text: str) -> list[str]:
-    values = [x.strip() for x in text.split(",") if x.strip()]
+def road_classes(text: str) -> list[str]:
+    """ISO 8608 classes A to H (either case; the table says them in capitals)."""
+    values = [x.strip().upper() for x in text.split(",") if x.strip()]
     if not values:
         raise argparse.ArgumentTypeError("give at least one road class, e.g. A,B,C")
+    bad = [x for x in values if len(x) != 1 or x not in CLASSES]
+    if bad:
+        raise argparse.ArgumentTypeError(f"{', '.join(bad)}: not an ISO 8608 road class (A to H)")
+    if len(set(values)) != len(values):
+        raise argparse.ArgumentTypeError(f"{text!r}: a class is given twice")
     return values
+
+
+def number(low: float, high: float = math.inf, low_open: bool = True, kind=float, why: str = ""):
+    """An argparse type: a finite number of `kind` in (low, high), or [low, high) if not low_open."""
+
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {'an integer' if kind is int else 'a number'}") from None
+        above = value > low if low_open else value >= low
+        if not (math.isfinite(value) and above and value < high):
+            bounds = f"{'>' if low_open else '>='} {low:g}" + (f" and < {high:g}" if high < math.inf else "")
+            raise argparse.ArgumentTypeError(f"{text}: must be {bounds}{why}")
+        return value
+
+    return parse
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="ride_study.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--speeds", type=floats, default=[10.0, 20.0, 30.0], help="m/s, comma-separated [10,20,30]")
-    ap.add_argument("--classes", type=names, default=["A", "B", "C"], help="ISO 8608 classes A-H [A,B,C]")
+    ap.add_argument("--classes", type=road_classes, default=["A", "B", "C"], help="ISO 8608 classes A-H [A,B,C]")
     ap.add_argument("--variants", nargs="*", default=[], type=Path,
                     help="tire parameter files (docs/parameter-files.md) [the FMU's default tire]")
-    ap.add_argument("--out", type=Path, default=ROOT / "results" / "ride")
-    ap.add_argument("--length", type=float, default=LENGTH, help=f"m of road per run [{LENGTH:g}]")
-    ap.add_argument("--seed", type=int, default=SEED, help=f"the roads' seed [{SEED}]")
-    ap.add_argument("--spacing", type=float, default=SPACING, help=f"m between road samples [{SPACING:g}]")
-    ap.add_argument("--lead-in", type=float, default=LEAD_IN, help=f"m of flat road before the road [{LEAD_IN:g}]")
-    ap.add_argument("--step", type=float, default=hs.STEP, help=f"communication step H [s] [{hs.STEP:g}]")
+    ap.add_argument("--out", type=Path, default=OUT, help=f"output directory [{OUT.relative_to(ROOT)}]")
+    ap.add_argument("--length", type=number(0.0), default=LENGTH, help=f"m of road per run [{LENGTH:g}]")
+    ap.add_argument("--seed", type=number(0, low_open=False, kind=int), default=SEED, help=f"the roads' seed [{SEED}]")
+    ap.add_argument("--spacing", type=number(0.0), default=SPACING, help=f"m between road samples [{SPACING:g}]")
+    ap.add_argument("--lead-in", type=number(0.0, low_open=False), default=LEAD_IN,
+                    help=f"m of flat road before the road [{LEAD_IN:g}]")
+    ap.add_argument("--step", type=number(0.0, MAX_STEP, why=": the metrics' weighting filters need a sampling rate "
+                                          f"above {1 / MAX_STEP:g} Hz (twice their band limit)"),
+                    default=hs.STEP, help=f"communication step H [s], below {MAX_STEP:g} [{hs.STEP:g}]")
     ap.add_argument("--extrapolation", type=int, choices=(0, 1), default=hs.EXTRAPOLATION,
                     help="the car's axle.extrapolation: 1 the axle forces extrapolated and hub.az_mid to the tires "
                          f"(second order), 0 held and hub.az (first order) [{hs.EXTRAPOLATION}]")
     where = ap.add_mutually_exclusive_group()
     where.add_argument("--scheduler", help="address of an existing dask scheduler, e.g. tcp://HOST:8786")
     where.add_argument("--serial", action="store_true", help="run in this process, without dask")
-    ap.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster [2]")
-    ap.add_argument("--retries", type=int, default=2, help="dask retries of a task that fails [2]")
+    ap.add_argument("--workers", type=number(1, low_open=False, kind=int), default=2,
+                    help="worker processes of the local cluster [2]")
+    ap.add_argument("--retries", type=number(0, low_open=False, kind=int), default=2,
+                    help="dask retries of a task that fails [2]")
     ap.add_argument("--fmu-dir", type=Path, default=hs.FMU_DIR)
     ap.add_argument("--cli", type=Path, default=None, help="the ref-tire tool [target/release/ref-tire]")
     ap.add_argument("--no-plots", action="store_true")
@@ -426,50 +476,57 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
-def study(args, client=None) -> list[dict]:
-    """Runs the study of the parsed arguments (on `client` if given, else as the arguments say),
-    writes its files and returns the results in grid order."""
-    from tqdm import tqdm
-
-    out: Path = args.out
-    out.mkdir(parents=True, exist_ok=True)
+def check(args) -> None:
+    """What the argument types cannot check alone, before anything runs or is written: the FMUs,
+    the variants' files and names, the road's length against its spacing."""
     args.car_fmu = (args.fmu_dir / hs.CAR_FMU).resolve()
     args.tire_fmu = (args.fmu_dir / hs.TIRE_FMU).resolve()
     for p in (args.car_fmu, args.tire_fmu):
         if not p.exists():
             raise SystemExit(f"ride_study: {p} is missing: build it with {hs.SYSTEM.build_hint}")
+    missing = [str(p) for p in args.variants if not Path(p).is_file()]
+    if missing:
+        raise SystemExit(f"ride_study: --variants: no such file: {', '.join(missing)}")
     stems = [Path(p).stem for p in args.variants]
     if len(set(stems)) != len(stems):
         raise SystemExit(f"ride_study: --variants: two files have the same name (stem), which names the variant: {stems}")
-    if args.workers < 1 or args.retries < 0:
-        raise SystemExit(f"ride_study: --workers {args.workers} must be >= 1 and --retries {args.retries} >= 0")
-    if not (args.length > 0 and args.lead_in >= 0 and args.step > 0):
-        raise SystemExit(f"ride_study: --length {args.length}, --lead-in {args.lead_in} and --step {args.step} must be > 0")
+    if not args.length > args.spacing:
+        raise SystemExit(f"ride_study: --length {args.length:g} m must exceed --spacing {args.spacing:g} m")
+
+
+def study(args, client=None) -> list[dict]:
+    """Runs the study of the parsed arguments (on `client` if given, else as the arguments say),
+    writes its files and returns the results in grid order. Wrong arguments, missing FMUs and a
+    scheduler that cannot be reached end it (SystemExit) before any run."""
+    from tqdm import tqdm
+
+    check(args)
     cli = cli_binary(args.cli)
-    items = tasks(args, cli, out)
-    bar = tqdm(total=len(items), desc="ride study", unit="run", disable=args.quiet, file=sys.stderr)
-    t0 = time.perf_counter()
+    own_client = None
     cluster = None
     try:
-        if client is not None:
-            results = run_dask(items, client, args.retries, bar.update)
-        elif args.serial:
-            results = run_serial(items, bar.update)
-        else:
-            if args.scheduler:
-                from dask.distributed import Client
-
-                client = Client(args.scheduler)
-            else:
+        if client is None and args.scheduler:
+            client = own_client = connect(args.scheduler)
+        out: Path = args.out
+        out.mkdir(parents=True, exist_ok=True)
+        items = tasks(args, cli, out)
+        bar = tqdm(total=len(items), desc="ride study", unit="run", disable=args.quiet, file=sys.stderr)
+        t0 = time.perf_counter()
+        try:
+            if client is None and not args.serial:
                 cluster, client = local_cluster(args.workers)
-            try:
+                own_client = client
+            if client is not None:
                 results = run_dask(items, client, args.retries, bar.update)
-            finally:
-                client.close()
-                if cluster is not None:
-                    cluster.close()
+            else:
+                results = run_serial(items, bar.update)
+        finally:
+            bar.close()
     finally:
-        bar.close()
+        if own_client is not None:
+            own_client.close()
+        if cluster is not None:
+            cluster.close()
     wall = time.perf_counter() - t0
     runs = out / "runs"
     runs.mkdir(exist_ok=True)
@@ -495,13 +552,13 @@ def study(args, client=None) -> list[dict]:
 
 
 def main(argv=None) -> int:
+    """The command: 0 when every run gave its metrics, 1 when any failed (each named in ride.csv
+    with its error), 2 for arguments that argparse refuses."""
     args = parser().parse_args(argv)
-    study(args)
+    results = study(args)
+    failed = sum(1 for r in results if r["row"]["error"])
+    if failed:
+        print(f"ride_study: {failed} of {len(results)} runs failed; their errors are in {args.out / 'ride.csv'}",
+              file=sys.stderr, flush=True)
+        return 1
     return 0
-
-
-if __name__ == "__main__":
-    # Through the module, so that dask pickles run_task by reference (workers import ride_study).
-    import ride_study
-
-    sys.exit(ride_study.main())

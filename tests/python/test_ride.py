@@ -1,6 +1,8 @@
-"""The ride study (scripts/ride_study.py, docs/ride.md): the half-car system files, two instances
-of the road tire in one process, the cluster against --serial, a worker killed mid-study, and
-plausibility (body modes from the car's parameters, a_w on a class C road).
+"""The ride study (reftire.ride_study, scripts/ride_study.py, docs/ride.md): the half-car system
+files, two instances of the road tire in one process, the arguments and the exit status, the
+cluster against --serial (the script's LocalCluster, and docs/ride.md's scheduler and two workers
+started as commands), a worker killed while it executes a run, and plausibility (body modes from
+the car's parameters, a_w on a class C road).
 
 The studies here are short (30 m roads, 2 speeds, 2 classes, 2 tires and a file that is not a tire
 parameter file): about 5 s each on one core.
@@ -9,10 +11,12 @@ parameter file): about 5 s each on one core.
 from __future__ import annotations
 
 import os
+import re
+import shlex
 import signal
+import socket
 import subprocess
 import sys
-import threading
 import time
 import zipfile
 from pathlib import Path
@@ -20,10 +24,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import half_car_system as hs
-import ride_study as rs
 from conftest import ROOT
+from reftire import half_car_system as hs
 from reftire import ride
+from reftire import ride_study as rs
 from reftire.fmu import half_car_description, road_tire_description
 
 # REF_TIRE_FMU_DIR: the directory with half_car.fmu and ref_tire_road.fmu (default target/fmu).
@@ -57,7 +61,8 @@ def study_args(out: Path, *extra: str) -> list[str]:
 @pytest.fixture(scope="module")
 def serial(fmus, cli, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("serial")
-    rs.main(study_args(out, "--serial", "--no-plots"))
+    # 1: the four runs of table2-measured.json fail (test_serial_table_is_complete_and_names_failures).
+    assert rs.main(study_args(out, "--serial", "--no-plots")) == 1
     return out
 
 
@@ -232,11 +237,13 @@ def rs_read(path: Path) -> dict[str, np.ndarray]:
 
 
 def test_a_two_worker_cluster_gives_the_serial_table_bit_for_bit(serial, tmp_path):
-    """The script as a user runs it: its own LocalCluster of two worker processes."""
+    """The script as a user runs it: its own LocalCluster of two worker processes. Four of its
+    twelve runs fail (a measured-frequency file): the exit status is 1 and stderr says how many."""
     out = tmp_path / "cluster"
     cmd = [sys.executable, str(ROOT / "scripts" / "ride_study.py"), *study_args(out, "--workers", "2")]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert "ride_study: 4 of 12 runs failed" in proc.stderr, proc.stderr
     assert (out / "ride.csv").read_bytes() == (serial / "ride.csv").read_bytes()
     for name in ("ride_wk_rms.png", "ride_psd.png"):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -245,48 +252,234 @@ def test_a_two_worker_cluster_gives_the_serial_table_bit_for_bit(serial, tmp_pat
 
 
 # --------------------------------------------------------------------------------------------
-# 3. A worker killed mid-study
+# 3. The arguments and the exit status
 
 
-def test_a_killed_worker_leaves_the_table_complete(serial, tmp_path):
-    """A LocalCluster of two workers; as soon as a worker is running a task, its process is killed
-    (SIGKILL). The scheduler gives that task to another worker (its nanny restarts the dead one),
-    and the table comes out complete and equal to --serial's, bit for bit."""
-    cluster, client = rs.local_cluster(2)
-    killed: dict[str, object] = {}
-    try:
-        pids = client.run(os.getpid)
+@pytest.mark.parametrize("bad", [
+    ["--classes", "Z"],  # ISO 8608 has A to H
+    ["--classes", "B,b"],  # the same class twice
+    ["--step", "0.1"],  # the Wk and We filters need more than 200 samples a second
+    ["--step", "0.005"],  # 200 Hz exactly: not above it
+    ["--speeds", "20,-1"],
+    ["--length", "0"],
+    ["--workers", "0"],
+])
+def test_bad_arguments_are_refused_before_anything_runs(bad, tmp_path, capsys):
+    """argparse refuses them (exit 2, the argument named): no output directory, no road, no run."""
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as e:
+        rs.main(study_args(out, "--serial", *bad))
+    assert e.value.code == 2
+    assert f"argument {bad[0]}" in capsys.readouterr().err
+    assert not out.exists()
 
-        def running(dask_scheduler=None):
-            return {w: [ts.key for ts in ws.processing] for w, ws in dask_scheduler.workers.items()}
 
-        def killer():
-            deadline = time.time() + 120
-            while time.time() < deadline:
-                for worker, keys in client.run_on_scheduler(running).items():
-                    if keys and worker in pids:
-                        time.sleep(0.1)  # into the run (a run here takes 0.4-2 s)
-                        os.kill(pids[worker], signal.SIGKILL)
-                        killed.update(worker=worker, keys=keys, pid=pids[worker])
-                        return
-                time.sleep(0.02)
+@pytest.mark.parametrize("bad, message", [
+    (["--length", "0.04"], "--length 0.04 m must exceed --spacing 0.05 m"),
+    (["--variants", "params/no-such-tire.json"], "no such file: params/no-such-tire.json"),
+])
+def test_inconsistent_arguments_are_refused_before_anything_runs(bad, message, fmus, tmp_path):
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as e:
+        rs.main([*study_args(out, "--serial"), *bad])
+    assert message in str(e.value.code)
+    assert not out.exists()
 
-        thread = threading.Thread(target=killer)
-        thread.start()
-        args = rs.parser().parse_args(study_args(tmp_path / "killed", "--no-plots"))
-        rs.study(args, client=client)
-        thread.join()
-        assert killed, "no worker was killed"
-        print("killed", killed)
-        assert killed["pid"] not in client.run(os.getpid).values()
-    finally:
-        client.close()
-        cluster.close()
-    assert (tmp_path / "killed" / "ride.csv").read_bytes() == (serial / "ride.csv").read_bytes()
+
+def test_the_default_output_is_not_the_main_jobs():
+    """The main job writes results/ride/ with --out; a study without --out writes elsewhere."""
+    out = rs.parser().parse_args([]).out.resolve()
+    assert not out.is_relative_to(ROOT / "results"), out
 
 
 # --------------------------------------------------------------------------------------------
-# 4. Plausibility
+# 4. docs/ride.md's cluster: a scheduler and two workers as commands, the study against them
+
+
+def documented_commands(port: int) -> list[list[str]]:
+    """The shell lines of docs/ride.md's cluster block (the one with `dask scheduler`), each split
+    as the shell does, with the documented port 8786 replaced by `port`; the trailing `&` gone."""
+    text = (ROOT / "docs" / "ride.md").read_text()
+    blocks = [b for b in re.findall(r"```sh\n(.*?)```", text, re.S) if "dask scheduler" in b]
+    assert len(blocks) == 1, "docs/ride.md: no single block with the cluster commands"
+    commands = []
+    for line in blocks[0].splitlines():
+        words = shlex.split(line, comments=True)
+        if words:
+            words = words[:-1] if words[-1] == "&" else words
+            commands.append([w.replace("8786", str(port)) for w in words])
+    assert [c[:2] for c in commands] == [[".venv/bin/dask", "scheduler"], [".venv/bin/dask", "worker"],
+                                         [".venv/bin/dask", "worker"], [".venv/bin/python", "scripts/ride_study.py"]]
+    return commands
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def study_command(command: list[str], out: Path) -> list[str]:
+    """The documented study command writing into `out`, and with this run's FMUs and tool where
+    REF_TIRE_FMU_DIR and REF_TIRE_CLI move them away from the defaults it relies on."""
+    cmd = list(command)
+    cmd[cmd.index("--out") + 1] = str(out)
+    if FMU_DIR.resolve() != hs.FMU_DIR.resolve():
+        cmd += ["--fmu-dir", str(FMU_DIR)]
+    if CLI.resolve() != rs.CLI.resolve():
+        cmd += ["--cli", str(CLI)]
+    return cmd + ["--quiet"]
+
+
+class Processes:
+    """Processes started here, each in a session of its own, and stopped by their ids: SIGTERM to
+    the process (a worker's nanny then stops its worker), SIGKILL to its process group (the nanny's
+    worker is in it) if it has not ended in 20 s."""
+
+    def __init__(self, logs: Path):
+        self.logs = logs
+        self.started: list[subprocess.Popen] = []
+
+    def start(self, cmd: list[str], name: str) -> subprocess.Popen:
+        log = open(self.logs / f"{name}.log", "w")
+        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                start_new_session=True)
+        log.close()
+        self.started.append(proc)
+        return proc
+
+    def log(self) -> str:
+        return "".join(f"--- {p.name}\n{p.read_text()[-3000:]}" for p in sorted(self.logs.glob("*.log")))
+
+    def stop(self) -> None:
+        """The ones started after the first (the workers) together, then the first (the
+        scheduler): a worker told to close by its nanny and its scheduler at once can hang."""
+        for batch in (self.started[1:], self.started[:1]):
+            for proc in batch:
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGTERM)
+            for proc in batch:
+                try:
+                    proc.wait(timeout=20)
+                except subprocess.TimeoutExpired:  # its group (a nanny's worker is in it), not yet reaped
+                    os.killpg(proc.pid, signal.SIGKILL)
+                    proc.wait(timeout=20)
+
+
+@pytest.fixture(scope="module")
+def documented_cluster(fmus, cli, tmp_path_factory):
+    """docs/ride.md's scheduler and two workers, started as documented on a free port; after the
+    module's tests every process is stopped by its id, and it is checked that none is left."""
+    from dask.distributed import Client
+
+    port = free_port()
+    commands = documented_commands(port)
+    procs = Processes(tmp_path_factory.mktemp("cluster-logs"))
+    client = None
+    worker_pids: set[int] = set()
+    try:
+        procs.start(commands[0], "scheduler")
+        client = Client(f"tcp://127.0.0.1:{port}", timeout=60)
+        procs.start(commands[1], "worker-1")
+        procs.start(commands[2], "worker-2")
+        client.wait_for_workers(2, timeout=120)
+        yield {"port": port, "commands": commands, "client": client, "procs": procs, "worker_pids": worker_pids}
+    finally:
+        if client is not None:
+            worker_pids.update(client.run(os.getpid).values())
+            client.close()
+        procs.stop()
+        left = [pid for pid in worker_pids | {p.pid for p in procs.started} if alive(pid)]
+        assert not left, f"processes left running: {left}"
+
+
+def alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # A zombie (ended, its parent not yet told) counts as ended.
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.fixture(scope="module")
+def documented_serial(documented_cluster, tmp_path_factory) -> Path:
+    """The documented study command with --serial in place of --scheduler ADDRESS."""
+    command = documented_cluster["commands"][3]
+    i = command.index("--scheduler")
+    out = tmp_path_factory.mktemp("documented-serial")
+    cmd = study_command([*command[:i], "--serial", *command[i + 2:]], out)
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return out
+
+
+def test_the_documented_cluster_gives_the_serial_table_bit_for_bit(documented_cluster, documented_serial, tmp_path):
+    """docs/ride.md's study command against its scheduler and two workers: the scheduler and the
+    workers unpickle reftire.ride_study's tasks from the venv's package (no PYTHONPATH). Every run
+    succeeds (exit 0), both workers ran some, and ride.csv is --serial's, bit for bit."""
+    client = documented_cluster["client"]
+    client.get_task_stream()  # starts the scheduler's task-stream record
+    start = time.time()
+    cmd = study_command(documented_cluster["commands"][3], tmp_path / "cluster")
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr + documented_cluster["procs"].log()
+    assert (tmp_path / "cluster" / "ride.csv").read_bytes() == (documented_serial / "ride.csv").read_bytes()
+    stream = [t for t in client.get_task_stream(start=start) if str(t["key"]).startswith("ride-")]
+    assert len(stream) == 4 and len({t["worker"] for t in stream}) == 2, stream
+
+
+def test_a_worker_killed_while_it_executes_a_run_leaves_the_table_complete(documented_cluster, documented_serial,
+                                                                          tmp_path):
+    """The documented study command; as soon as a worker is executing a run (the worker's own
+    state: the task is in its executing set, not merely assigned to it), that worker's process is
+    killed (SIGKILL). The scheduler gives the run to another worker (the nanny restarts the dead
+    one): the task stream shows that run computed after the kill on a worker other than the dead
+    one, the study exits 0 and its ride.csv is --serial's, bit for bit."""
+    client = documented_cluster["client"]
+    pids = client.run(os.getpid)
+    documented_cluster["worker_pids"].update(pids.values())
+    client.get_task_stream()
+    start = time.time()
+    cmd = study_command(documented_cluster["commands"][3], tmp_path / "killed")
+    study = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                             start_new_session=True)
+    killed = None
+    try:
+        def executing(dask_worker=None):
+            return [str(ts.key) for ts in dask_worker.state.executing]
+
+        deadline = time.time() + 120
+        while killed is None and study.poll() is None and time.time() < deadline:
+            for worker, keys in client.run(executing).items():
+                runs = [k for k in keys if k.startswith("ride-")]
+                if runs and worker in pids:
+                    os.kill(pids[worker], signal.SIGKILL)
+                    killed = {"worker": worker, "key": runs[0], "pid": pids[worker], "at": time.time()}
+                    break
+            time.sleep(0.01)
+        output, _ = study.communicate(timeout=300)
+    finally:
+        if study.poll() is None:
+            os.killpg(study.pid, signal.SIGKILL)
+            study.wait(timeout=20)
+    assert killed, "no worker was seen executing a run"
+    print("killed", killed)
+    assert study.returncode == 0, output + documented_cluster["procs"].log()
+    assert not alive(killed["pid"])
+    again = [t for t in client.get_task_stream(start=start) if t["key"] == killed["key"]]
+    assert any(t["worker"] != killed["worker"] and t["status"] == "OK"
+               and min(s["start"] for s in t["startstops"]) >= killed["at"] for t in again), (killed, again)
+    assert (tmp_path / "killed" / "ride.csv").read_bytes() == (documented_serial / "ride.csv").read_bytes()
+    client.wait_for_workers(2, timeout=120)  # the nanny's new worker
+    documented_cluster["worker_pids"].update(client.run(os.getpid).values())
+
+
+# --------------------------------------------------------------------------------------------
+# 5. Plausibility
 
 
 def four_dof_frequencies(kt: dict[str, float]) -> np.ndarray:
