@@ -286,6 +286,14 @@ def test_inconsistent_arguments_are_refused_before_anything_runs(bad, message, f
     assert not out.exists()
 
 
+def test_a_scheduler_that_cannot_be_reached_is_named():
+    """No scheduler on the port: the study stops with the address (2 s here; 60 s by default)."""
+    address = f"tcp://127.0.0.1:{free_port()}"
+    with pytest.raises(SystemExit) as e:
+        rs.connect(address, timeout=2)
+    assert f"--scheduler {address}: cannot connect" in str(e.value.code)
+
+
 def test_the_default_output_is_not_the_main_jobs():
     """The main job writes results/ride/ with --out; a study without --out writes elsewhere."""
     out = rs.parser().parse_args([]).out.resolve()
