@@ -336,7 +336,7 @@ def study_command(command: list[str], out: Path) -> list[str]:
         cmd += ["--fmu-dir", str(FMU_DIR)]
     if CLI.resolve() != rs.CLI.resolve():
         cmd += ["--cli", str(CLI)]
-    return cmd + ["--quiet"]
+    return cmd
 
 
 class Processes:
