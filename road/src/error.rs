@@ -10,7 +10,7 @@ pub enum ErrorKind {
     Io(String),
     #[error("cannot write the file: {0}")]
     Write(String),
-    #[error("unknown file extension {0:?}: expected .rdf or .csv")]
+    #[error("unknown file extension {0:?}: expected .rdf, .csv or .crg")]
     UnknownExtension(String),
     #[error("malformed line {text:?}: expected {expected}")]
     Malformed { text: String, expected: &'static str },
@@ -38,6 +38,8 @@ pub enum ErrorKind {
     MissingUnits(&'static str),
     #[error("unknown LENGTH unit {0:?}: expected 'meter', 'mm', 'cm', 'km', 'inch' or 'foot'")]
     UnknownUnit(String),
+    #[error("OpenCRG: {0}")]
+    Crg(String),
     #[error("a '{kind}' road cannot be written as {format}: {why}")]
     CannotWrite { kind: &'static str, format: &'static str, why: &'static str },
 }

@@ -8,12 +8,16 @@
 //!   and the quarter car's smooth step and cleat.
 //! - [`profile`]: [`RoadProfile`], the quarter car's parametric road (flat, step, cleat, sine by an
 //!   integer code, the FMU parameter `road.profile`).
-//! - [`iso8608`]: random roads of the ISO 8608 roughness classes A to H.
+//! - [`iso8608`]: random roads of the ISO 8608 roughness classes A to H, and the
+//!   classification of a profile ([`classify`]).
+//! - [`crg`]: OpenCRG road surfaces (`.crg`) and the track z(u) at a lateral position v
+//!   ([`Shape::Crg`], [`Road::on_track`]).
 //!
 //! Outside its defined range every road holds its end heights: 0 (plus the offset) before a
 //! feature, the height at its end after it; a poly line holds its first and last points.
 //! The formats and the generator are described in docs/roads.md.
 
+pub mod crg;
 pub mod csv;
 pub mod error;
 mod fft;
@@ -24,6 +28,7 @@ pub mod shape;
 
 use std::path::Path;
 
+pub use crg::{CrgSurface, CrgTrack};
 pub use error::{ErrorKind, RoadError};
 pub use iso8608::{GenerateError, RoadClass};
 pub use profile::{ProfileKind, RoadProfile};
@@ -41,6 +46,8 @@ pub enum Shape {
     Sine(Sine),
     Step(Step),
     Cleat(Cleat),
+    /// An OpenCRG surface along the track at one lateral position.
+    Crg(CrgTrack),
 }
 
 impl Shape {
@@ -56,6 +63,7 @@ impl Shape {
             Shape::Sine(_) => "sine",
             Shape::Step(_) => "step",
             Shape::Cleat(_) => "cleat",
+            Shape::Crg(_) => "crg",
         }
     }
 
@@ -70,6 +78,7 @@ impl Shape {
             Shape::Sine(p) => p.height(x),
             Shape::Step(p) => p.height(x),
             Shape::Cleat(p) => p.height(x),
+            Shape::Crg(t) => t.height(x),
         }
     }
 
@@ -85,6 +94,7 @@ impl Shape {
             Shape::Sine(p) => p.slope(x),
             Shape::Step(p) => p.slope(x),
             Shape::Cleat(p) => p.slope(x),
+            Shape::Crg(t) => t.slope(x),
         }
     }
 
@@ -104,11 +114,13 @@ impl Shape {
             },
             Shape::Step(p) => vec![p.start, p.start + p.length],
             Shape::Cleat(p) => vec![p.start, p.start + p.length],
+            Shape::Crg(t) => t.nodes().to_vec(),
         }
     }
 
     /// The x range outside which the road is level (holds its end heights); `None` for a flat
-    /// road. An endless sine reaches to +infinity.
+    /// road. An endless sine reaches to +infinity. For an OpenCRG track, the range of its cross
+    /// sections (its border mode in u may repeat or reflect the grid beyond).
     pub fn extent(&self) -> Option<(f64, f64)> {
         match self {
             Shape::Flat => None,
@@ -182,16 +194,36 @@ impl Road {
         self.shape.extent()
     }
 
-    /// Reads a `.rdf` (TeimOrbit road data file) or `.csv` (`x,z` in metres) file, by extension.
+    /// The same road on the track at lateral position `v` [m], positive left: for an OpenCRG
+    /// road the profile z(u) at v (see [`CrgTrack`]); a 2-D profile is the same at every v and
+    /// is returned unchanged.
+    pub fn on_track(self, v: f64) -> Result<Road, RoadError> {
+        match &self.shape {
+            Shape::Crg(t) => Ok(Road { shape: Shape::Crg(t.surface().track(v)?), offset: self.offset }),
+            _ => Ok(self),
+        }
+    }
+
+    /// The lateral position of an OpenCRG road's track [m]; `None` for a 2-D profile.
+    pub fn track(&self) -> Option<f64> {
+        match &self.shape {
+            Shape::Crg(t) => Some(t.v()),
+            _ => None,
+        }
+    }
+
+    /// Reads a `.rdf` (TeimOrbit road data file), `.csv` (`x,z` in metres) or `.crg` (OpenCRG,
+    /// on the track v = 0; see [`Road::on_track`]) file, by extension.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Road, RoadError> {
         let path = path.as_ref();
         let source = path.display().to_string();
         let format = Format::of(path).map_err(|kind| RoadError::new(&source, None, kind))?;
         let text =
-            std::fs::read_to_string(path).map_err(|e| RoadError::new(&source, None, ErrorKind::Io(e.to_string())))?;
+            || std::fs::read_to_string(path).map_err(|e| RoadError::new(&source, None, ErrorKind::Io(e.to_string())));
         match format {
-            Format::Rdf => rdf::parse(&text, &source),
-            Format::Csv => csv::parse(&text, &source),
+            Format::Rdf => rdf::parse(&text()?, &source),
+            Format::Csv => csv::parse(&text()?, &source),
+            Format::Crg => Ok(Road::new(Shape::Crg(CrgSurface::from_file(path)?.track(0.0)?))),
         }
     }
 
@@ -212,6 +244,10 @@ impl Road {
         let text = match Format::of(path).map_err(|kind| RoadError::new(&source, None, kind))? {
             Format::Rdf => rdf::write(self),
             Format::Csv => csv::write(self),
+            Format::Crg => {
+                let why = "OpenCRG files are read, not written";
+                Err(ErrorKind::CannotWrite { kind: self.shape.name(), format: "OpenCRG", why })
+            }
         }
         .map_err(|kind| RoadError::new(&source, None, kind))?;
         std::fs::write(path, text).map_err(|e| RoadError::new(&source, None, ErrorKind::Write(e.to_string())))
@@ -221,6 +257,7 @@ impl Road {
 enum Format {
     Rdf,
     Csv,
+    Crg,
 }
 
 impl Format {
@@ -229,6 +266,7 @@ impl Format {
         match ext.as_str() {
             "rdf" => Ok(Format::Rdf),
             "csv" => Ok(Format::Csv),
+            "crg" => Ok(Format::Crg),
             _ => Err(ErrorKind::UnknownExtension(ext)),
         }
     }

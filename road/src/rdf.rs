@@ -398,6 +398,10 @@ pub(crate) fn write(road: &Road) -> Result<String, ErrorKind> {
             let why = "TeimOrbit has no smooth step or (1 - cos) cleat; sample it into a poly_line";
             return Err(ErrorKind::CannotWrite { kind: road.shape().name(), format: "a TeimOrbit .rdf", why });
         }
+        Shape::Crg(_) => {
+            let why = "a 2-D road data file holds no OpenCRG grid; sample the track into a poly_line";
+            return Err(ErrorKind::CannotWrite { kind: road.shape().name(), format: "a TeimOrbit .rdf", why });
+        }
     }
     let rule = |name: &str| format!("${:-<69}{name}\n", "");
     let mut out = String::with_capacity(64 * xz.map_or(0, |p| p.x().len()) + 1024);
