@@ -7,6 +7,10 @@
 //!
 //! - `ref-tire road --class C --length 500 --spacing 0.05 --seed 7 --out road.rdf`: a random road
 //!   of an ISO 8608 class, written as a TeimOrbit poly_line (.rdf) or an `x,z` CSV (.csv).
+//! - `ref-tire road classify FILE [--v V]`: the ISO 8608 class of a road file's profile (on the
+//!   track v of an OpenCRG file), with the fitted G_d(n0), waviness and band.
+//! - `ref-tire road sample FILE [--v V] --u U1,U2,...`: the height and slope of a road file at
+//!   road coordinates u, as CSV.
 //!
 //! The parameter file formats are documented in `docs/parameter-files.md`, the road files in
 //! `docs/roads.md`.
@@ -19,7 +23,7 @@ use ref_ring::frame::paper_omega;
 use ref_ring::identify::{FixedStiffnesses, Identification, MeasuredFrequency, identify};
 use ref_ring::params_file::{Base, MeasuredFile, ParameterFile, with_path};
 use ref_ring::{Parameter, TireParameters, modal};
-use ref_road::{GenerateError, RoadClass, Shape, iso8608};
+use ref_road::{GenerateError, Road, RoadClass, Shape, classify_road, iso8608};
 
 /// Condition number above which `identify` warns. The fit's rows are scaled so that a residual is a
 /// relative frequency error, and its columns to unit norm; a relative error d in the measured
@@ -80,8 +84,12 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Generate a random road of an ISO 8608 class and write it as a TeimOrbit poly_line (.rdf) or an x,z CSV (.csv).
+    /// Generate a random road of an ISO 8608 class and write it as a TeimOrbit poly_line (.rdf) or an x,z CSV (.csv);
+    /// or classify or sample a road file.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
     Road {
+        #[command(subcommand)]
+        action: Option<RoadAction>,
         /// ISO 8608 road class, A (very good) to H (very poor).
         #[arg(long, default_value = "C")]
         class: String,
@@ -95,8 +103,31 @@ enum Command {
         #[arg(long, default_value_t = 0)]
         seed: u64,
         /// The file to write: .rdf (TeimOrbit road data file, metres) or .csv (x,z in metres).
-        #[arg(short, long)]
-        out: PathBuf,
+        #[arg(short, long, required = true)]
+        out: Option<PathBuf>,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum RoadAction {
+    /// Fit ISO 8608's G_d(n0) and waviness w to the Welch PSD of a road file's profile and print its class A-H.
+    Classify {
+        /// The road file: .rdf, .csv or .crg.
+        file: PathBuf,
+        /// Lateral position of the track on an OpenCRG road [m], positive left.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        v: f64,
+    },
+    /// Print the height z [m] and slope dz/du of a road file at road coordinates u, as CSV "u,z,slope".
+    Sample {
+        /// The road file: .rdf, .csv or .crg.
+        file: PathBuf,
+        /// Lateral position of the track on an OpenCRG road [m], positive left.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        v: f64,
+        /// Road coordinates u [m], comma-separated (--u=-1,0,2.5 when the first is negative).
+        #[arg(long, value_delimiter = ',', num_args = 1.., allow_negative_numbers = true, required = true)]
+        u: Vec<f64>,
     },
 }
 
@@ -106,7 +137,12 @@ fn main() -> ExitCode {
             run_identify(&measured, base.as_deref(), out, name, max_condition)
         }
         Command::Frequencies { params, omega, max_mode, json } => run_frequencies(&params, omega, max_mode, json),
-        Command::Road { class, length, spacing, seed, out } => run_road(&class, length, spacing, seed, &out),
+        Command::Road { action: Some(RoadAction::Classify { file, v }), .. } => run_classify(&file, v),
+        Command::Road { action: Some(RoadAction::Sample { file, v, u }), .. } => run_sample(&file, v, &u),
+        Command::Road { action: None, class, length, spacing, seed, out } => match out {
+            Some(out) => run_road(&class, length, spacing, seed, &out),
+            None => Err("road: --out is required to generate a road".into()),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -455,6 +491,48 @@ fn run_road(class: &str, length: f64, spacing: f64, seed: u64, out: &Path) -> Re
             x[x.len() - 1],
             1e3 * rms
         );
+    }
+    Ok(())
+}
+
+/// A road file on the track v.
+fn read_road(file: &Path, v: f64) -> Result<Road> {
+    Road::from_file(file).and_then(|road| road.on_track(v)).map_err(|e| e.to_string())
+}
+
+fn run_classify(file: &Path, v: f64) -> Result<()> {
+    let road = read_road(file, v)?;
+    let fit = classify_road(&road).map_err(|e| format!("{}: {e}", file.display()))?;
+    let track = road.track().map(|v| format!(" on the track v = {v} m")).unwrap_or_default();
+    println!("{}{track}: ISO 8608 class {}", file.display(), fit.class);
+    println!(
+        "  G_d(n0) = {:.4e} m^3 (w = 2), n0 = 0.1 cycles/m; with w free: G_d(n0) = {:.4e} m^3, w = {:.3}",
+        fit.reference_psd, fit.free_reference_psd, fit.waviness
+    );
+    println!(
+        "  band {:.4} to {:.4} cycles/m (wavelengths {:.3} to {:.3} m), {} third-octave bands",
+        fit.band.0,
+        fit.band.1,
+        1.0 / fit.band.1,
+        1.0 / fit.band.0,
+        fit.bands.len()
+    );
+    println!(
+        "  Welch PSD of {:.3} m at {} m spacing: {} Hann segments of {:.3} m, half overlap",
+        fit.length, fit.spacing, fit.segments, fit.segment_length
+    );
+    let (lower, upper) = fit.class.limits();
+    let limit = |l: Option<f64>| l.map_or("-".to_owned(), |l| format!("{l:e}"));
+    println!("  class {} limits: {} to {} m^3", fit.class, limit(lower), limit(upper));
+    Ok(())
+}
+
+fn run_sample(file: &Path, v: f64, u: &[f64]) -> Result<()> {
+    let road = read_road(file, v)?;
+    println!("u,z,slope");
+    for &u in u {
+        // `{}` prints the shortest decimal that reads back to the same f64.
+        println!("{u},{},{}", road.height(u), road.slope(u));
     }
     Ok(())
 }

@@ -349,3 +349,31 @@ fn road_errors_name_the_option_and_value() {
     let err = fails(&["road", "--out", path_str(&missing_dir)]);
     assert!(err.contains("cannot write the file"), "{err}");
 }
+
+#[test]
+fn road_classify_prints_the_class_the_fit_and_the_band() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("e.csv");
+    ok(&["road", "--class", "E", "--length", "500", "--seed", "3", "--out", path_str(&out)]);
+    let text = stdout(&ok(&["road", "classify", path_str(&out)]));
+    assert!(text.contains(": ISO 8608 class E\n"), "{text}");
+    assert!(text.contains("band 0.0195 to 5.0000 cycles/m"), "{text}");
+    assert!(text.contains("8 Hann segments of 102.400 m"), "{text}");
+    let crg = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/opencrg/belgian_block.crg");
+    let text = stdout(&ok(&["road", "classify", path_str(&crg), "--v", "-0.25"]));
+    assert!(text.contains("on the track v = -0.25 m: ISO 8608 class "), "{text}");
+}
+
+#[test]
+fn road_sample_prints_heights_and_slopes_as_csv() {
+    let road = Path::new(env!("CARGO_MANIFEST_DIR")).join("../roads/ramp.rdf");
+    let text = stdout(&ok(&["road", "sample", path_str(&road), "--u=-1,0.5,100"]));
+    let expected = ref_road::Road::from_file(&road).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("u,z,slope"));
+    for (line, u) in lines.zip([-1.0, 0.5, 100.0]) {
+        assert_eq!(line, format!("{u},{},{}", expected.height(u), expected.slope(u)));
+    }
+    let e = fails(&["road", "sample", "nowhere.crg", "--u", "1"]);
+    assert!(e.contains("nowhere.crg: cannot read the file"), "{e}");
+}

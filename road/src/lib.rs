@@ -17,6 +17,7 @@
 //! feature, the height at its end after it; a poly line holds its first and last points.
 //! The formats and the generator are described in docs/roads.md.
 
+pub mod classify;
 pub mod crg;
 pub mod csv;
 pub mod error;
@@ -28,6 +29,7 @@ pub mod shape;
 
 use std::path::Path;
 
+pub use classify::{Classification, ClassifyError, classify, classify_road};
 pub use crg::{CrgSurface, CrgTrack};
 pub use error::{ErrorKind, RoadError};
 pub use iso8608::{GenerateError, RoadClass};
