@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{2f1c1cf5-1289-5148-9cdc-5f19bc688e8d}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{f41aca44-af5c-553d-8e1f-a09484694c67}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -116,277 +116,279 @@
     <ScalarVariable name="contact.h" valueReference="19" description="Internal substep: each communication step is split into substeps of at most this" causality="parameter" variability="fixed">
       <Real unit="s" start="2.5e-4"/>
     </ScalarVariable>
-    <ScalarVariable name="road.file" valueReference="20" description="Road file: TeimOrbit .rdf or CSV x,z [m]; relative to resources/, then the working directory; empty = flat road" causality="parameter" variability="fixed">
+    <ScalarVariable name="road.file" valueReference="20" description="Road file: TeimOrbit .rdf, CSV x,z [m] or OpenCRG .crg (hub.x is its u); relative to resources/, then the working directory; empty = flat road" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="hub.x" valueReference="21" description="Road coordinate of the wheel centre" causality="input" variability="continuous">
+    <ScalarVariable name="road.v" valueReference="21" description="Lateral position of the wheel&apos;s track on an OpenCRG road, positive left (a 2-D road is the same at every v)" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.z" valueReference="22" description="Height of the wheel centre above the road datum (z up, ISO 8855)" causality="input" variability="continuous">
+    <ScalarVariable name="hub.x" valueReference="22" description="Road coordinate of the wheel centre" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.z" valueReference="23" description="Height of the wheel centre above the road datum (z up, ISO 8855)" causality="input" variability="continuous">
       <Real unit="m" start="0.285"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.vx" valueReference="23" description="Wheel-centre velocity along the road" causality="input" variability="continuous">
+    <ScalarVariable name="hub.vx" valueReference="24" description="Wheel-centre velocity along the road" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.vz" valueReference="24" description="Wheel-centre velocity, z up" causality="input" variability="continuous">
+    <ScalarVariable name="hub.vz" valueReference="25" description="Wheel-centre velocity, z up" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.ax" valueReference="25" description="Wheel-centre acceleration along the road" causality="input" variability="continuous">
+    <ScalarVariable name="hub.ax" valueReference="26" description="Wheel-centre acceleration along the road" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub.az" valueReference="26" description="Wheel-centre acceleration, z up, without gravity" causality="input" variability="continuous">
+    <ScalarVariable name="hub.az" valueReference="27" description="Wheel-centre acceleration, z up, without gravity" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="27" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
+    <ScalarVariable name="omega" valueReference="28" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.Fx" valueReference="28" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.Fx" valueReference="29" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.Fz" valueReference="29" description="Force of the tire on the hub, z up (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.Fz" valueReference="30" description="Force of the tire on the hub, z up (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.My" valueReference="30" description="Moment of the tire on the hub about y (ISO 8855)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.My" valueReference="31" description="Moment of the tire on the hub about y (ISO 8855)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.Fx" valueReference="31" description="Resultant road force on the tire, x forward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.Fx" valueReference="32" description="Resultant road force on the tire, x forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.Fz" valueReference="32" description="Resultant road force on the tire, z up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.Fz" valueReference="33" description="Resultant road force on the tire, z up" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.x" valueReference="33" description="Centre of pressure, x relative to the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.x" valueReference="34" description="Centre of pressure, x relative to the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.length" valueReference="34" description="Loaded length of the contact patch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.length" valueReference="35" description="Loaded length of the contact patch" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.penetration" valueReference="35" description="Largest penetration of the tread into the road" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.penetration" valueReference="36" description="Largest penetration of the tread into the road" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="road.z" valueReference="36" description="Road height below the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.z" valueReference="37" description="Road height below the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[1]" valueReference="37" description="Radial ring displacement at 0 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[1]" valueReference="38" description="Radial ring displacement at 0 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[2]" valueReference="38" description="Radial ring displacement at 5 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[2]" valueReference="39" description="Radial ring displacement at 5 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[3]" valueReference="39" description="Radial ring displacement at 10 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[3]" valueReference="40" description="Radial ring displacement at 10 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[4]" valueReference="40" description="Radial ring displacement at 15 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[4]" valueReference="41" description="Radial ring displacement at 15 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[5]" valueReference="41" description="Radial ring displacement at 20 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[5]" valueReference="42" description="Radial ring displacement at 20 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[6]" valueReference="42" description="Radial ring displacement at 25 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[6]" valueReference="43" description="Radial ring displacement at 25 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[7]" valueReference="43" description="Radial ring displacement at 30 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[7]" valueReference="44" description="Radial ring displacement at 30 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[8]" valueReference="44" description="Radial ring displacement at 35 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[8]" valueReference="45" description="Radial ring displacement at 35 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[9]" valueReference="45" description="Radial ring displacement at 40 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[9]" valueReference="46" description="Radial ring displacement at 40 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[10]" valueReference="46" description="Radial ring displacement at 45 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[10]" valueReference="47" description="Radial ring displacement at 45 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[11]" valueReference="47" description="Radial ring displacement at 50 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[11]" valueReference="48" description="Radial ring displacement at 50 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[12]" valueReference="48" description="Radial ring displacement at 55 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[12]" valueReference="49" description="Radial ring displacement at 55 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[13]" valueReference="49" description="Radial ring displacement at 60 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[13]" valueReference="50" description="Radial ring displacement at 60 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[14]" valueReference="50" description="Radial ring displacement at 65 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[14]" valueReference="51" description="Radial ring displacement at 65 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[15]" valueReference="51" description="Radial ring displacement at 70 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[15]" valueReference="52" description="Radial ring displacement at 70 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[16]" valueReference="52" description="Radial ring displacement at 75 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[16]" valueReference="53" description="Radial ring displacement at 75 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[17]" valueReference="53" description="Radial ring displacement at 80 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[17]" valueReference="54" description="Radial ring displacement at 80 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[18]" valueReference="54" description="Radial ring displacement at 85 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[18]" valueReference="55" description="Radial ring displacement at 85 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[19]" valueReference="55" description="Radial ring displacement at 90 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[19]" valueReference="56" description="Radial ring displacement at 90 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[20]" valueReference="56" description="Radial ring displacement at 95 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[20]" valueReference="57" description="Radial ring displacement at 95 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[21]" valueReference="57" description="Radial ring displacement at 100 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[21]" valueReference="58" description="Radial ring displacement at 100 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[22]" valueReference="58" description="Radial ring displacement at 105 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[22]" valueReference="59" description="Radial ring displacement at 105 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[23]" valueReference="59" description="Radial ring displacement at 110 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[23]" valueReference="60" description="Radial ring displacement at 110 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[24]" valueReference="60" description="Radial ring displacement at 115 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[24]" valueReference="61" description="Radial ring displacement at 115 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[25]" valueReference="61" description="Radial ring displacement at 120 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[25]" valueReference="62" description="Radial ring displacement at 120 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[26]" valueReference="62" description="Radial ring displacement at 125 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[26]" valueReference="63" description="Radial ring displacement at 125 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[27]" valueReference="63" description="Radial ring displacement at 130 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[27]" valueReference="64" description="Radial ring displacement at 130 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[28]" valueReference="64" description="Radial ring displacement at 135 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[28]" valueReference="65" description="Radial ring displacement at 135 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[29]" valueReference="65" description="Radial ring displacement at 140 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[29]" valueReference="66" description="Radial ring displacement at 140 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[30]" valueReference="66" description="Radial ring displacement at 145 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[30]" valueReference="67" description="Radial ring displacement at 145 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[31]" valueReference="67" description="Radial ring displacement at 150 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[31]" valueReference="68" description="Radial ring displacement at 150 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[32]" valueReference="68" description="Radial ring displacement at 155 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[32]" valueReference="69" description="Radial ring displacement at 155 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[33]" valueReference="69" description="Radial ring displacement at 160 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[33]" valueReference="70" description="Radial ring displacement at 160 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[34]" valueReference="70" description="Radial ring displacement at 165 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[34]" valueReference="71" description="Radial ring displacement at 165 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[35]" valueReference="71" description="Radial ring displacement at 170 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[35]" valueReference="72" description="Radial ring displacement at 170 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[36]" valueReference="72" description="Radial ring displacement at 175 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[36]" valueReference="73" description="Radial ring displacement at 175 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[37]" valueReference="73" description="Radial ring displacement at 180 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[37]" valueReference="74" description="Radial ring displacement at 180 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[38]" valueReference="74" description="Radial ring displacement at 185 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[38]" valueReference="75" description="Radial ring displacement at 185 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[39]" valueReference="75" description="Radial ring displacement at 190 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[39]" valueReference="76" description="Radial ring displacement at 190 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[40]" valueReference="76" description="Radial ring displacement at 195 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[40]" valueReference="77" description="Radial ring displacement at 195 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[41]" valueReference="77" description="Radial ring displacement at 200 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[41]" valueReference="78" description="Radial ring displacement at 200 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[42]" valueReference="78" description="Radial ring displacement at 205 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[42]" valueReference="79" description="Radial ring displacement at 205 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[43]" valueReference="79" description="Radial ring displacement at 210 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[43]" valueReference="80" description="Radial ring displacement at 210 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[44]" valueReference="80" description="Radial ring displacement at 215 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[44]" valueReference="81" description="Radial ring displacement at 215 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[45]" valueReference="81" description="Radial ring displacement at 220 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[45]" valueReference="82" description="Radial ring displacement at 220 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[46]" valueReference="82" description="Radial ring displacement at 225 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[46]" valueReference="83" description="Radial ring displacement at 225 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[47]" valueReference="83" description="Radial ring displacement at 230 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[47]" valueReference="84" description="Radial ring displacement at 230 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[48]" valueReference="84" description="Radial ring displacement at 235 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[48]" valueReference="85" description="Radial ring displacement at 235 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[49]" valueReference="85" description="Radial ring displacement at 240 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[49]" valueReference="86" description="Radial ring displacement at 240 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[50]" valueReference="86" description="Radial ring displacement at 245 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[50]" valueReference="87" description="Radial ring displacement at 245 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[51]" valueReference="87" description="Radial ring displacement at 250 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[51]" valueReference="88" description="Radial ring displacement at 250 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[52]" valueReference="88" description="Radial ring displacement at 255 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[52]" valueReference="89" description="Radial ring displacement at 255 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[53]" valueReference="89" description="Radial ring displacement at 260 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[53]" valueReference="90" description="Radial ring displacement at 260 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[54]" valueReference="90" description="Radial ring displacement at 265 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[54]" valueReference="91" description="Radial ring displacement at 265 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[55]" valueReference="91" description="Radial ring displacement at 270 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[55]" valueReference="92" description="Radial ring displacement at 270 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[56]" valueReference="92" description="Radial ring displacement at 275 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[56]" valueReference="93" description="Radial ring displacement at 275 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[57]" valueReference="93" description="Radial ring displacement at 280 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[57]" valueReference="94" description="Radial ring displacement at 280 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[58]" valueReference="94" description="Radial ring displacement at 285 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[58]" valueReference="95" description="Radial ring displacement at 285 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[59]" valueReference="95" description="Radial ring displacement at 290 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[59]" valueReference="96" description="Radial ring displacement at 290 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[60]" valueReference="96" description="Radial ring displacement at 295 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[60]" valueReference="97" description="Radial ring displacement at 295 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[61]" valueReference="97" description="Radial ring displacement at 300 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[61]" valueReference="98" description="Radial ring displacement at 300 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[62]" valueReference="98" description="Radial ring displacement at 305 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[62]" valueReference="99" description="Radial ring displacement at 305 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[63]" valueReference="99" description="Radial ring displacement at 310 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[63]" valueReference="100" description="Radial ring displacement at 310 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[64]" valueReference="100" description="Radial ring displacement at 315 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[64]" valueReference="101" description="Radial ring displacement at 315 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[65]" valueReference="101" description="Radial ring displacement at 320 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[65]" valueReference="102" description="Radial ring displacement at 320 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[66]" valueReference="102" description="Radial ring displacement at 325 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[66]" valueReference="103" description="Radial ring displacement at 325 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[67]" valueReference="103" description="Radial ring displacement at 330 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[67]" valueReference="104" description="Radial ring displacement at 330 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[68]" valueReference="104" description="Radial ring displacement at 335 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[68]" valueReference="105" description="Radial ring displacement at 335 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[69]" valueReference="105" description="Radial ring displacement at 340 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[69]" valueReference="106" description="Radial ring displacement at 340 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[70]" valueReference="106" description="Radial ring displacement at 345 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[70]" valueReference="107" description="Radial ring displacement at 345 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[71]" valueReference="107" description="Radial ring displacement at 350 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[71]" valueReference="108" description="Radial ring displacement at 350 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ring.w[72]" valueReference="108" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ring.w[72]" valueReference="109" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
@@ -467,9 +469,9 @@
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -550,6 +552,7 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

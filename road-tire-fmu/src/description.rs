@@ -33,6 +33,7 @@ pub enum Binding {
     ContactArc,
     ContactSubstep,
     RoadFile,
+    RoadV,
     HubX,
     HubZ,
     HubVx,
@@ -138,9 +139,12 @@ pub fn variables() -> Vec<RoadVariable> {
     t.push("contact.arc", Parameter, real("rad", Some(c.arc)), B::ContactArc, text);
     let text = "Internal substep: each communication step is split into substeps of at most this";
     t.push("contact.h", Parameter, real("s", Some(c.substep)), B::ContactSubstep, text);
-    let text = "Road file: TeimOrbit .rdf or CSV x,z [m]; relative to resources/, then the working directory; \
-                empty = flat road";
+    let text = "Road file: TeimOrbit .rdf, CSV x,z [m] or OpenCRG .crg (hub.x is its u); relative to resources/, \
+                then the working directory; empty = flat road";
     t.push("road.file", Parameter, Kind::String { start: "" }, B::RoadFile, text);
+    let text = "Lateral position of the wheel's track on an OpenCRG road, positive left (a 2-D road is the same at \
+                every v)";
+    t.push("road.v", Parameter, real("m", Some(0.0)), B::RoadV, text);
     let inputs = [
         ("hub.x", "m", B::HubX, "Road coordinate of the wheel centre"),
         ("hub.z", "m", B::HubZ, "Height of the wheel centre above the road datum (z up, ISO 8855)"),

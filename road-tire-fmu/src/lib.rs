@@ -53,7 +53,9 @@ pub struct RoadTireModel {
     init_equilibrium: bool,
     contact: ContactParameters,
     road_file: String,
-    /// The road of `road_file`, read when it was set.
+    /// road.v: the track on an OpenCRG road [m].
+    road_v: f64,
+    /// The road of `road_file` on the track `road_v`, read when either was set.
     road: Arc<RoadSurface>,
     /// The FMU's resources folder, for relative road files.
     resources: Option<PathBuf>,
@@ -64,6 +66,8 @@ pub struct RoadTireModel {
     start_time: f64,
     tire: Option<Tire>,
     warned_deep: bool,
+    /// Whether the FMU has warned that the patch left an OpenCRG road's grid.
+    warned_outside: bool,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -75,6 +79,7 @@ pub struct Settable {
     init_equilibrium: bool,
     contact: ContactParameters,
     road_file: String,
+    road_v: f64,
     road: Arc<RoadSurface>,
     pending: (HubMotion, f64),
     derivatives: [Option<f64>; 4],
@@ -123,6 +128,7 @@ impl RoadTireModel {
             init_equilibrium: true,
             contact: ContactParameters::default(),
             road_file: String::new(),
+            road_v: 0.0,
             road: flat_road(),
             resources,
             pending: (HubMotion { z: ring.radius, ..Default::default() }, 0.0),
@@ -130,6 +136,7 @@ impl RoadTireModel {
             start_time: 0.0,
             tire: None,
             warned_deep: false,
+            warned_outside: false,
         }
     }
 
@@ -155,12 +162,14 @@ impl RoadTireModel {
         })
     }
 
-    fn read_road(&self, file: &str) -> Result<Arc<RoadSurface>, String> {
+    /// The road of `file` on the track `v` (road.v).
+    fn read_road(&self, file: &str, v: f64) -> Result<Arc<RoadSurface>, String> {
         if file.is_empty() {
             return Ok(flat_road());
         }
         let path = self.resolve(file)?;
         let road = Road::from_file(&path).map_err(|e| format!("road.file = \"{file}\": {e}; the value was not set"))?;
+        let road = road.on_track(v).map_err(|e| format!("road.v = {v}: {e}; the value was not set"))?;
         Ok(Arc::new(RoadSurface::new(road)))
     }
 
@@ -190,6 +199,7 @@ impl RoadTireModel {
             init_equilibrium: self.init_equilibrium,
             contact: self.contact,
             road_file: self.road_file.clone(),
+            road_v: self.road_v,
             road: Arc::clone(&self.road),
             pending: self.pending,
             derivatives: self.derivatives,
@@ -240,6 +250,28 @@ impl RoadTireModel {
             Binding::RingW(k) => tire.ring().ring().radial_displacement_at(TAU * k as f64 / PROFILE_POINTS as f64),
             _ => f64::NAN,
         }
+    }
+
+    /// Whether the lower arc of the ring around hub.x reaches beyond an OpenCRG road's grid,
+    /// where its border mode decides the height.
+    fn outside_the_grid(&self, hub_x: f64) -> bool {
+        let Some((first, last)) = self.road.road().track().and(self.road.road().extent()) else { return false };
+        let reach = self.ring.radius * self.contact.arc.sin();
+        hub_x - reach < first || hub_x + reach > last
+    }
+
+    #[cold]
+    fn warn_outside(&mut self, log: &Logger, hub_x: f64) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_outside = true;
+        let (first, last) = self.road.road().extent().unwrap_or_default();
+        log.log(
+            WARNING,
+            &format!(
+                "hub.x = {hub_x} m: the contact patch leaves the OpenCRG grid of road.file (u = {first} to {last} m); \
+                 beyond it the file's border mode gives the height (by default the end heights held); warned once"
+            ),
+        );
+        WARNING
     }
 
     #[cold]
@@ -305,9 +337,12 @@ impl FmuModel for RoadTireModel {
             let _ = tire.set_hub(before);
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
-        let patch = *tire.outputs();
+        let (patch, hub_x) = (*tire.outputs(), tire.hub().x);
         if patch.penetration > DEEP_PENETRATION && !self.warned_deep {
             return Ok(self.warn_deep(log, &patch));
+        }
+        if !self.warned_outside && self.outside_the_grid(hub_x) {
+            return Ok(self.warn_outside(log, hub_x));
         }
         Ok(OK)
     }
@@ -337,6 +372,7 @@ impl FmuModel for RoadTireModel {
             *value = match var.binding {
                 Binding::Ring(p) => p.spec().get(&self.ring).unwrap_or(0.0),
                 Binding::Gravity => self.gravity,
+                Binding::RoadV => self.road_v,
                 Binding::TreadStiffness => self.contact.tread_stiffness,
                 Binding::TreadDamping => self.contact.tread_damping,
                 Binding::TreadEdgeRadius => self.contact.edge_radius,
@@ -393,6 +429,18 @@ impl FmuModel for RoadTireModel {
                 self.gravity = value;
                 Ok(())
             }
+            Binding::RoadV => {
+                // The track of the road now: a track that meets no surface is refused here.
+                self.road = Arc::new(RoadSurface::new(
+                    self.road
+                        .road()
+                        .clone()
+                        .on_track(value)
+                        .map_err(|e| format!("road.v = {value}: {e}; the value was not set"))?,
+                ));
+                self.road_v = value;
+                Ok(())
+            }
             b @ (Binding::TreadStiffness
             | Binding::TreadDamping
             | Binding::TreadEdgeRadius
@@ -438,7 +486,7 @@ impl FmuModel for RoadTireModel {
         match var.binding {
             Binding::RoadFile => {
                 // Read now: a bad file is refused here, naming its line, and nothing is kept.
-                self.road = self.read_road(value)?;
+                self.road = self.read_road(value, self.road_v)?;
                 self.road_file = value.to_owned();
                 Ok(())
             }
@@ -471,7 +519,8 @@ impl FmuModel for RoadTireModel {
     fn restore_settable(&mut self, s: Settable) {
         (self.ring, self.propagator, self.gravity, self.init_equilibrium, self.contact) =
             (s.ring, s.propagator, s.gravity, s.init_equilibrium, s.contact);
-        (self.road_file, self.road, self.pending, self.derivatives) = (s.road_file, s.road, s.pending, s.derivatives);
+        (self.road_file, self.road_v, self.road, self.pending, self.derivatives) =
+            (s.road_file, s.road_v, s.road, s.pending, s.derivatives);
         if let (Some(tire), Some((hub, omega))) = (self.tire.as_mut(), s.hub) {
             // Both were accepted by this tire before.
             let _ = tire.set_hub(hub);
@@ -509,9 +558,14 @@ pub struct Payload {
     init_equilibrium: bool,
     contact: ContactParameters,
     road_file: String,
+    /// road.v; absent in states saved before the FMU had it: 0.
+    #[serde(default)]
+    road_v: f64,
     pending: (HubMotion, f64),
     start_time: f64,
     warned_deep: bool,
+    #[serde(default)]
+    warned_outside: bool,
     tire: Option<SavedTire>,
 }
 
@@ -531,9 +585,11 @@ impl Payload {
             init_equilibrium: m.init_equilibrium,
             contact: m.contact,
             road_file: m.road_file.clone(),
+            road_v: m.road_v,
             pending: m.pending,
             start_time: m.start_time,
             warned_deep: m.warned_deep,
+            warned_outside: m.warned_outside,
             tire,
         }
     }
@@ -548,7 +604,8 @@ impl Payload {
         }
         let finite = self.pending.0.named().iter().all(|(_, v)| v.is_finite())
             && self.pending.1.is_finite()
-            && self.start_time.is_finite();
+            && self.start_time.is_finite()
+            && self.road_v.is_finite();
         if !finite {
             return Err("serialized state holds a non-finite value".into());
         }
@@ -558,14 +615,16 @@ impl Payload {
             gravity: self.gravity,
             init_equilibrium: self.init_equilibrium,
             contact: self.contact,
-            road: current.read_road(&self.road_file).map_err(|e| format!("serialized state: {e}"))?,
+            road: current.read_road(&self.road_file, self.road_v).map_err(|e| format!("serialized state: {e}"))?,
             road_file: self.road_file,
+            road_v: self.road_v,
             resources: current.resources.clone(),
             pending: self.pending,
             derivatives: [None; 4],
             start_time: self.start_time,
             tire: None,
             warned_deep: self.warned_deep,
+            warned_outside: self.warned_outside,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;
