@@ -11,6 +11,9 @@ pub struct RoadSurface {
     faces: Vec<(f64, f64, f64)>,
     /// The points (x, z) of a polyline road, for one search per [`Surface::height_and_slope`].
     polyline: Option<(Vec<f64>, Vec<f64>)>,
+    /// The polyline is an OpenCRG track's, used inside its grid only (beyond it the file's
+    /// border mode decides).
+    inside_only: bool,
 }
 
 impl RoadSurface {
@@ -28,11 +31,14 @@ impl RoadSurface {
                 (!continuous).then_some((x, before, after))
             })
             .collect();
-        let polyline = match road.shape() {
-            Shape::PolyLine(p) => Some((p.x().to_vec(), p.z().to_vec())),
-            _ => None,
+        let (polyline, inside_only) = match road.shape() {
+            Shape::PolyLine(p) => (Some((p.x().to_vec(), p.z().to_vec())), false),
+            // A track linear between its cross sections is, inside the grid, the poly line
+            // through them: the same heights to rounding (1e-16 m), at a poly line's cost.
+            Shape::Crg(t) if t.piecewise_linear() => (Some((t.nodes().to_vec(), t.node_heights().to_vec())), true),
+            _ => (None, false),
         };
-        Self { road, faces, polyline }
+        Self { road, faces, polyline, inside_only }
     }
 
     pub fn road(&self) -> &Road {
@@ -57,6 +63,9 @@ impl Surface for RoadSurface {
         // segment i from x_{i-1} (excluded) to x_i; the end heights held outside, slope 0 there.
         // The cursor is the last segment: a few steps forward from it, else a binary search.
         let last = xs.len() - 1;
+        if self.inside_only && !(x > xs[0] && x <= xs[last]) {
+            return (self.height(x), self.slope(x));
+        }
         let (height, slope) = if x > xs[0] && x <= xs[last] {
             let mut i = (*cursor).clamp(1, last);
             if xs[i - 1] < x {
@@ -158,6 +167,26 @@ mod tests {
         assert_eq!(rounded_faces.len(), 2);
         for (a, b) in met_faces.iter().zip(&rounded_faces) {
             assert!(a.iter().zip(b).all(|(a, b)| (a - b).abs() < 4e-6), "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn an_opencrg_track_gives_the_heights_and_slopes_of_its_road() {
+        // Inside the grid the poly line through the cross sections; to rounding of heights of
+        // order 0.1 m (1e-16 m) and of their differences over 1 cm (1e-13 in the slope).
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/opencrg/");
+        for (name, v) in [("belgian_block", 0.21), ("handmade_sloped", -0.4), ("handmade_banked", 1.2)] {
+            let road = Road::from_file(format!("{dir}{name}.crg")).unwrap().on_track(v).unwrap();
+            let (u0, u1) = road.extent().unwrap();
+            let surface = RoadSurface::new(road.clone());
+            assert!(surface.polyline.is_some(), "{name}");
+            let mut cursor = 0;
+            for i in 0..=3000 {
+                let x = u0 - 0.5 + (u1 - u0 + 1.0) * i as f64 / 3000.0;
+                let (height, slope) = surface.height_and_slope(x, &mut cursor);
+                assert!((height - road.height(x)).abs() < 1e-12, "{name} height at {x}");
+                assert!((slope - road.slope(x)).abs() < 1e-9 * (1.0 + slope.abs()), "{name} slope at {x}");
+            }
         }
     }
 

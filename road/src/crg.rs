@@ -281,6 +281,18 @@ impl CrgTrack {
         &self.u
     }
 
+    /// The heights at the cross sections [m].
+    pub fn node_heights(&self) -> &[f64] {
+        &self.z
+    }
+
+    /// Whether the profile is linear between every two cross sections (no smoothing zone), so
+    /// that inside the grid it is the poly line through [`Self::nodes`] and
+    /// [`Self::node_heights`] (to rounding).
+    pub fn piecewise_linear(&self) -> bool {
+        self.linear.iter().all(|&l| l)
+    }
+
     /// The first and last cross section's u [m].
     pub fn u_range(&self) -> (f64, f64) {
         (self.u[0], self.u[self.u.len() - 1])
