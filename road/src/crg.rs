@@ -240,7 +240,8 @@ impl CrgTrack {
         let mut z = Vec::with_capacity(nu);
         for &ui in &u {
             match grid.elevation_at_uv(Uv { u: ui, v }) {
-                Some(zi) => z.push(zi),
+                Some(zi) if zi.is_finite() => z.push(zi),
+                Some(zi) => return fail(format!("the track at v = {v} m has the height {zi} m at u = {ui} m")),
                 None if v < v0 || v > v1 => {
                     return fail(format!(
                         "track v = {v} m is outside the grid's long sections ({v0} to {v1} m) and the file's \

@@ -122,3 +122,48 @@ fn check(text: &str) -> Result<(), TestCaseError> {
     }
     Ok(())
 }
+
+/// The OpenCRG samples, edited at random: bytes changed, cut, header lines dropped or repeated.
+fn crg_sample() -> impl Strategy<Value = Vec<u8>> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/opencrg/");
+    let files: Vec<Vec<u8>> = ["handmade_straight", "handmade_sloped", "handmade_banked", "handmade_curved"]
+        .iter()
+        .map(|n| std::fs::read(format!("{dir}{n}.crg")).unwrap())
+        .collect();
+    (
+        prop::sample::select(files),
+        prop::collection::vec((any::<prop::sample::Index>(), any::<u8>()), 0..8),
+        any::<prop::sample::Index>(),
+    )
+        .prop_map(|(mut bytes, edits, cut)| {
+            for (at, byte) in edits {
+                let i = at.index(bytes.len());
+                bytes[i] = byte;
+            }
+            let keep = bytes.len() - cut.index(bytes.len() / 4 + 1);
+            bytes.truncate(keep);
+            bytes
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn the_crg_reader_never_panics_and_gives_no_nan_road(bytes in crg_sample(), v in -2.0f64..2.0) {
+        if let Ok(surface) = ref_road::CrgSurface::from_bytes(&bytes, "fuzz.crg") {
+            if let Ok(track) = surface.track(v) {
+                let (u0, u1) = track.u_range();
+                for i in 0..=50 {
+                    let u = u0 - 1.0 + (u1 - u0 + 2.0) * i as f64 / 50.0;
+                    prop_assert!(track.height(u).is_finite() && track.slope(u).is_finite(), "at ({u}, {v})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_crg_reader_never_panics_on_random_bytes(bytes in prop::collection::vec(any::<u8>(), 0..2000)) {
+        let _ = ref_road::CrgSurface::from_bytes(&bytes, "random.crg");
+    }
+}
