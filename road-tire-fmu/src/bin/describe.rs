@@ -16,7 +16,8 @@ impl Describe for RoadTire {
          320 (2009) 145-162, on a road: a tread of radial springs and dampers at contact points \
          over the lower arc, solved implicitly with the ring's exact propagator in substeps.",
         "Inputs: the wheel-centre motion (hub.x, hub.z, hub.vx, hub.vz, hub.ax, hub.az) and the \
-         spin omega. Parameter road.file: a TeimOrbit .rdf or CSV road. Outputs: the axle forces \
+         spin omega. Parameters road.file: a TeimOrbit .rdf, CSV or OpenCRG .crg road, and road.v: \
+         the track on an OpenCRG road. Outputs: the axle forces \
          and moment, the road force on the tire, the patch's centre, length and penetration, the \
          road height and the ring profile ring.w[1..72]. The outputs have no direct feedthrough.",
         "docs/road.md of the ref-tire source repository documents the equations, the defaults and \
