@@ -3,7 +3,8 @@
 and on roads written by pycrg in all four data formats with slope, banking, modifiers and border
 options. Within 1e-9 m at (u, v) over the grid, on its borders and beyond them.
 
-REF_TIRE_CLI overrides the command (default: `cargo run --release -q -p ref-tire-cli --`).
+REF_TIRE_CLI overrides the command (default: target/release/ref-tire, built first by
+`cargo build --release -q -p ref-tire-cli`).
 """
 
 from __future__ import annotations
@@ -20,16 +21,27 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data" / "opencrg"
 SAMPLES = ["handmade_straight", "handmade_sloped", "handmade_banked", "handmade_curved", "belgian_block"]
-CLI = shlex.split(os.environ.get("REF_TIRE_CLI", "cargo run --release -q -p ref-tire-cli --"))
+_CLI: list[str] = []
 # The C API works in double precision from the same single- or double-precision grid values;
 # the two differ only by the rounding of a few operations on heights of order 1 m (1e-15 m).
 TOLERANCE = 1e-9
 
 
+def cli() -> list[str]:
+    """The ref-tire command, built once."""
+    if not _CLI:
+        if "REF_TIRE_CLI" in os.environ:
+            _CLI.extend(shlex.split(os.environ["REF_TIRE_CLI"]))
+        else:
+            subprocess.run(["cargo", "build", "--release", "-q", "-p", "ref-tire-cli"], cwd=ROOT, check=True)
+            _CLI.append(str(ROOT / "target" / "release" / "ref-tire"))
+    return _CLI
+
+
 def sample(path: Path, v: float, us: np.ndarray) -> np.ndarray:
     """Heights of our reader at (u, v) for every u, through the CLI."""
     u_list = ",".join(repr(float(u)) for u in us)
-    proc = subprocess.run([*CLI, "road", "sample", str(path), f"--v={v!r}", f"--u={u_list}"],
+    proc = subprocess.run([*cli(), "road", "sample", str(path), f"--v={v!r}", f"--u={u_list}"],
                           cwd=ROOT, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     rows = [line.split(",") for line in proc.stdout.splitlines()[1:]]
