@@ -83,3 +83,21 @@ fn the_fmu_warns_once_when_the_patch_leaves_the_grid() {
     let message = last_message();
     assert!(message.contains("leaves the OpenCRG grid") && message.contains("u = 730 to 740 m"), "{message}");
 }
+
+#[test]
+fn a_serialized_state_keeps_the_track() {
+    // Serialized at v = 0.45 and restored into an instance at v = 0: the run goes on on the
+    // track v = 0.45, bit for bit as without the round trip.
+    let fmu = rolling_on(&belgian_block(), 0.45, 735.0);
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+    let bytes = fmu.serialize(fmu.get_state());
+    let other = rolling_on(&belgian_block(), 0.0, 735.0);
+    let state = other.deserialize(&bytes).unwrap_or_else(|_| panic!("{}", last_message()));
+    assert_eq!(other.set_state(state), OK, "{}", last_message());
+    assert_eq!(other.get_real("road.v"), 0.45);
+    for k in 1..10 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+        assert_eq!(other.do_step(k as f64 * 1e-3, 1e-3), OK);
+        assert_eq!(output_bits(&fmu), output_bits(&other), "step {k}");
+    }
+}
