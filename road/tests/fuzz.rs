@@ -151,13 +151,11 @@ proptest! {
 
     #[test]
     fn the_crg_reader_never_panics_and_gives_no_nan_road(bytes in crg_sample(), v in -2.0f64..2.0) {
-        if let Ok(surface) = ref_road::CrgSurface::from_bytes(&bytes, "fuzz.crg") {
-            if let Ok(track) = surface.track(v) {
-                let (u0, u1) = track.u_range();
-                for i in 0..=50 {
-                    let u = u0 - 1.0 + (u1 - u0 + 2.0) * i as f64 / 50.0;
-                    prop_assert!(track.height(u).is_finite() && track.slope(u).is_finite(), "at ({u}, {v})");
-                }
+        if let Ok(track) = ref_road::CrgSurface::from_bytes(&bytes, "fuzz.crg").and_then(|s| s.track(v)) {
+            let (u0, u1) = track.u_range();
+            for i in 0..=50 {
+                let u = u0 - 1.0 + (u1 - u0 + 2.0) * i as f64 / 50.0;
+                prop_assert!(track.height(u).is_finite() && track.slope(u).is_finite(), "at ({u}, {v})");
             }
         }
     }
