@@ -5,6 +5,7 @@
 //! - [`geometry`]: the first-order geometry of a tread point against the road, and the hub's
 //!   path over a communication step.
 //! - [`solve`]: the implicit active-set solve of the tread forces over a substep.
+//! - [`shear`]: the tread in shear (bristles with Coulomb friction), solved implicitly too.
 //! - [`tire`]: [`RoadTire`], the ring with its contact patch, stepped in substeps.
 //!
 //! The patch is a set of point loads on the ring, entered through the ring's own API
@@ -14,11 +15,12 @@ pub mod geometry;
 pub mod params;
 pub mod ring_api;
 pub mod road_surface;
+pub mod shear;
 pub mod solve;
 pub mod tire;
 
 pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry};
-pub use params::{ContactParameter, ContactParameterError, ContactParameters};
+pub use params::{ContactParameter, ContactParameterError, ContactParameters, ShearParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;
 pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError};

@@ -4,6 +4,7 @@ use std::fmt;
 
 /// The tread and its discretization (docs/road.md, "Defaults").
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct ContactParameters {
     /// Radial tread stiffness per metre of circumference [N/m^2].
     pub tread_stiffness: f64,
@@ -19,6 +20,45 @@ pub struct ContactParameters {
     /// edges"): the upper corner of each vertical face taken as a quarter circle of
     /// min(this, the face's height); 0 meets it sharp.
     pub edge_radius: f64,
+    /// The tread's shear and friction (docs/road.md, "Tread shear"), off by default.
+    pub shear: ShearParameters,
+}
+
+/// The tread in shear: a bristle per contact point along the road's tangent, capped by Coulomb
+/// friction (docs/road.md, "Tread shear"). It acts when `enabled` and `mu` > 0; otherwise the
+/// tire is the frictionless one, bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct ShearParameters {
+    /// Whether the tread transmits shear (`tread.shear`).
+    pub enabled: bool,
+    /// Shear stiffness per metre of circumference per metre of deflection [N/m^2] (`tread.kx`).
+    pub stiffness: f64,
+    /// Shear damping per metre of circumference [N s/m^2] (`tread.cx`).
+    pub damping: f64,
+    /// Adhesion (static) friction coefficient (`tread.mu`).
+    pub mu: f64,
+    /// Sliding (kinetic) friction coefficient, at most `mu` (`tread.mu_slide`).
+    pub mu_slide: f64,
+}
+
+impl Default for ShearParameters {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            stiffness: DEFAULT_SHEAR_STIFFNESS,
+            damping: 0.0,
+            mu: DEFAULT_MU,
+            mu_slide: DEFAULT_MU_SLIDE,
+        }
+    }
+}
+
+impl ShearParameters {
+    /// Whether the shear acts: enabled, with friction.
+    pub fn active(&self) -> bool {
+        self.enabled && self.mu > 0.0
+    }
 }
 
 impl Default for ContactParameters {
@@ -30,6 +70,7 @@ impl Default for ContactParameters {
             arc: 0.6,
             substep: 2.5e-4,
             edge_radius: DEFAULT_EDGE_RADIUS,
+            shear: ShearParameters::default(),
         }
     }
 }
@@ -43,6 +84,14 @@ pub const DEFAULT_TREAD_DAMPING: f64 = 300.0;
 /// shear-coupled rubber layer of thickness t bridges a step in its surface, for the 9 mm of
 /// tread (8 mm pattern depth on its base) of a new passenger tire.
 pub const DEFAULT_EDGE_RADIUS: f64 = 5e-3;
+/// See docs/road.md, "Tread shear": the brush model's slip stiffness 2 k_x a^2 is 20 Fz at 4 kN
+/// (MF parameter sets of passenger tires: C_Fkappa / Fz of about 20, PKX1 = 21.7) with the
+/// model's half patch length a = 0.0915 m at 4 kN.
+pub const DEFAULT_SHEAR_STIFFNESS: f64 = 4.8e6;
+/// Dry asphalt (the MF set of a 205/60R15: PDX1 = 1.04).
+pub const DEFAULT_MU: f64 = 1.0;
+/// Kinetic friction of rubber on dry asphalt, some 20 % below the peak.
+pub const DEFAULT_MU_SLIDE: f64 = 0.8;
 /// The most contact points a tire takes (the solve is dense in the points).
 pub const MAX_POINTS: usize = 201;
 
@@ -55,6 +104,10 @@ pub enum ContactParameter {
     Arc,
     Substep,
     EdgeRadius,
+    ShearStiffness,
+    ShearDamping,
+    Mu,
+    MuSlide,
 }
 
 impl ContactParameter {
@@ -67,6 +120,10 @@ impl ContactParameter {
             ContactParameter::Arc => "contact.arc",
             ContactParameter::Substep => "contact.h",
             ContactParameter::EdgeRadius => "tread.edge_radius",
+            ContactParameter::ShearStiffness => "tread.kx",
+            ContactParameter::ShearDamping => "tread.cx",
+            ContactParameter::Mu => "tread.mu",
+            ContactParameter::MuSlide => "tread.mu_slide",
         }
     }
 }
@@ -109,6 +166,20 @@ impl ContactParameters {
         if !(self.edge_radius.is_finite() && self.edge_radius >= 0.0) {
             return fail(EdgeRadius, self.edge_radius, "finite and >= 0");
         }
+        let shear = &self.shear;
+        if !(shear.stiffness.is_finite() && shear.stiffness > 0.0) {
+            return fail(ShearStiffness, shear.stiffness, "finite and > 0");
+        }
+        if !(shear.damping.is_finite() && shear.damping >= 0.0) {
+            return fail(ShearDamping, shear.damping, "finite and >= 0");
+        }
+        if !(shear.mu.is_finite() && shear.mu >= 0.0) {
+            return fail(Mu, shear.mu, "finite and >= 0");
+        }
+        // Kinetic friction above the static one would make a sliding point stick again at once.
+        if !(shear.mu_slide.is_finite() && shear.mu_slide >= 0.0 && shear.mu_slide <= shear.mu) {
+            return fail(MuSlide, shear.mu_slide, "finite, >= 0 and at most tread.mu");
+        }
         Ok(())
     }
 
@@ -138,6 +209,21 @@ mod tests {
         assert!(bad.validate().unwrap_err().to_string().starts_with("contact.points = 1 "));
         let bad = ContactParameters { substep: f64::NAN, ..Default::default() };
         assert!(bad.validate().unwrap_err().to_string().starts_with("contact.h = NaN "));
+        let shear = |shear: ShearParameters| ContactParameters { shear, ..Default::default() };
+        let d = ShearParameters::default();
+        for (bad, message) in [
+            (ShearParameters { stiffness: -1.0, ..d }, "tread.kx = -1 is out of range: it must be finite and > 0"),
+            (ShearParameters { stiffness: f64::NAN, ..d }, "tread.kx = NaN is out of range: it must be finite and > 0"),
+            (ShearParameters { damping: -2.0, ..d }, "tread.cx = -2 is out of range: it must be finite and >= 0"),
+            (ShearParameters { mu: f64::NAN, ..d }, "tread.mu = NaN is out of range: it must be finite and >= 0"),
+            (ShearParameters { mu: -0.5, ..d }, "tread.mu = -0.5 is out of range: it must be finite and >= 0"),
+            (
+                ShearParameters { mu_slide: 1.2, ..d },
+                "tread.mu_slide = 1.2 is out of range: it must be finite, >= 0 and at most tread.mu",
+            ),
+        ] {
+            assert_eq!(shear(bad).validate().unwrap_err().to_string(), message);
+        }
     }
 
     #[test]

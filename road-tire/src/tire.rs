@@ -3,6 +3,7 @@
 
 use crate::geometry::{HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry_in_direction};
 use crate::params::{ContactParameterError, ContactParameters};
+use crate::shear::{self, ShearPoint, ShearState, ShearWorkspace};
 use crate::solve::{self, SolveReport, Workspace};
 use multiversion::multiversion;
 use std::fmt;
@@ -40,6 +41,13 @@ pub trait PatchRing {
     fn free_response(&mut self, h: f64, angles: &[f64], w: &mut [f64], dw: &mut [f64]) -> Result<(), String>;
     /// w at `angles` now.
     fn deflection(&mut self, angles: &[f64], w: &mut [f64]);
+    /// The tangential displacement v at `angles` now (along e_t).
+    fn tangential_deflection(&mut self, angles: &[f64], v: &mut [f64]);
+    /// v at `angles` at the end of a step of `h` without patch loads; the state is kept.
+    fn free_tangential(&mut self, h: f64, angles: &[f64], v: &mut [f64]) -> Result<(), String>;
+    /// The end-of-step v at angle i per unit held load at angle j (entry `[i * k + j]`), radial
+    /// (toward the hub) and tangential, over a step of `h` from rest; the state is kept.
+    fn tangential_influence(&mut self, h: f64, angles: &[f64], radial: &mut [f64], tangential: &mut [f64]);
     /// Steps by `h` with the held loads at `angles` (radial toward the hub, and tangential).
     fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String>;
     /// Remembers the state, for [`PatchRing::rollback`].
@@ -67,6 +75,9 @@ pub struct PatchOutputs {
     pub points_in_contact: usize,
     /// The solves of the step that hit the iteration limit.
     pub unconverged_solves: usize,
+    /// The share of the loaded length that slides (0 without shear).
+    #[serde(default)]
+    pub sliding: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -95,6 +106,9 @@ pub enum RoadTireError {
 pub struct SavedPatch {
     pub outputs: PatchOutputs,
     pub active: Vec<bool>,
+    /// The bristles (empty for a tire without shear).
+    #[serde(default)]
+    pub shear: ShearState,
 }
 
 impl fmt::Display for RoadTireError {
@@ -168,6 +182,35 @@ struct Buffers {
     arc_radials: Vec<f64>,
     /// A row of a map, before it is stored into its column-major place.
     row: Vec<f64>,
+    /// The shear's storage (sized when the shear acts).
+    shear: ShearBuffers,
+}
+
+/// Per-point working storage of the shear (docs/road.md, "Tread shear").
+#[derive(Clone, Debug, Default)]
+struct ShearBuffers {
+    /// v at the points now, and at the end of the substep without patch loads.
+    v_now: Vec<f64>,
+    v_free: Vec<f64>,
+    /// w of the free response before the last substep's shear loads were added to it.
+    w_free_plain: Vec<f64>,
+    /// v per unit held load, radial and tangential (row-major, kept with the influence).
+    v_radial: Vec<f64>,
+    v_tangential: Vec<f64>,
+    /// The points in contact, their problem, compliance (row-major on them) and solution.
+    contact: Vec<usize>,
+    points: Vec<ShearPoint>,
+    compliance: Vec<f64>,
+    sigma0: Vec<f64>,
+    /// The share of the substep each point in contact was in contact (below 1 where the
+    /// material entered within it).
+    slip_share: Vec<f64>,
+    transported: Vec<f64>,
+    forces: Vec<f64>,
+    sticking: Vec<bool>,
+    /// Each point's shear force along the road's tangent (0 out of contact).
+    point_forces: Vec<f64>,
+    work: ShearWorkspace,
 }
 
 impl Buffers {
@@ -199,6 +242,7 @@ impl Buffers {
             tangentials: Vec::with_capacity(k),
             arc_radials: Vec::with_capacity(k),
             row: vec![0.0; k],
+            shear: ShearBuffers::default(),
         }
     }
 }
@@ -225,6 +269,9 @@ pub struct RoadTire<R, S> {
     /// The solver's active set at the start of the step, put back with the outputs if a later
     /// substep fails (storage reused).
     active_at_step_start: Vec<bool>,
+    /// The bristles, and their state at the start of the step (put back like the active set).
+    shear: ShearState,
+    shear_at_step_start: ShearState,
 }
 
 impl<R: PatchRing, S: Surface> RoadTire<R, S> {
@@ -249,6 +296,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             buffers: Buffers::with_points(k),
             work: Workspace::with_points(k),
             active_at_step_start: Vec::with_capacity(k),
+            shear: ShearState::with_points(k),
+            shear_at_step_start: ShearState::with_points(k),
             outputs: PatchOutputs::default(),
         })
     }
@@ -338,14 +387,22 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         let outputs = self.outputs;
         self.active_at_step_start.clear();
         self.active_at_step_start.extend_from_slice(self.work.active());
+        let shear = self.params.shear.active();
+        if shear {
+            self.shear_at_step_start.clone_from(&self.shear);
+        }
         let mut unconverged = 0;
         for s in 1..=count as usize {
-            match self.substep(h, &start.advanced(h * s as f64)) {
+            let from = start.advanced(h * (s - 1) as f64);
+            match self.substep(h, &start.advanced(h * s as f64), shear.then_some(&from)) {
                 Ok(report) => unconverged += usize::from(!report.converged),
                 Err(e) => {
                     self.ring.rollback();
                     self.outputs = outputs;
                     self.work.restore_active(&self.active_at_step_start);
+                    if shear {
+                        self.shear.clone_from(&self.shear_at_step_start);
+                    }
                     return Err(e);
                 }
             }
@@ -360,14 +417,16 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     /// (its vertical velocity and accelerations taken as zero): one substep so long that every
     /// mode has decayed, solved like any other, repeated while the road sampled at the settled
     /// deflection differs from the road it was solved on (at most [`SETTLE_PASSES`] times; once
-    /// on a plane). Time and hub are unchanged.
+    /// on a plane). Time and hub are unchanged. The bristles start undeflected and take no part
+    /// (the steady shear of free rolling, omega = v_x / r, is none).
     pub fn settle(&mut self) -> Result<(), RoadTireError> {
         let long = self.ring.settling_time().ok_or(RoadTireError::Undamped)?;
+        self.shear.clear();
         let hub = HubMotion { vz: 0.0, ax: 0.0, az: 0.0, ..self.hub };
         self.ring.set_motion(self.omega, 0.0, 0.0).map_err(RoadTireError::Ring)?;
         for _ in 0..SETTLE_PASSES {
             self.ring.checkpoint();
-            if let Err(e) = self.substep(long, &hub) {
+            if let Err(e) = self.substep(long, &hub, None) {
                 self.ring.rollback();
                 return Err(e);
             }
@@ -416,7 +475,13 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
 
     /// The patch beyond the ring, for a saved state.
     pub fn saved_patch(&self) -> SavedPatch {
-        SavedPatch { outputs: self.outputs, active: self.work.active().to_vec() }
+        let shear = if self.params.shear.active() { self.shear.clone() } else { ShearState::default() };
+        SavedPatch { outputs: self.outputs, active: self.work.active().to_vec(), shear }
+    }
+
+    /// The bristles' state (docs/road.md, "Tread shear").
+    pub fn shear_state(&self) -> &ShearState {
+        &self.shear
     }
 
     /// Restores [`Self::saved_patch`]; refused, changing nothing, if it does not fit.
@@ -425,11 +490,23 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if saved.active.len() != self.params.points {
             return Err(RoadTireError::InvalidPatch("the number of contact points differs"));
         }
-        if ![o.fx, o.fz, o.x, o.length, o.penetration].iter().all(|v| v.is_finite()) {
+        if ![o.fx, o.fz, o.x, o.length, o.penetration, o.sliding].iter().all(|v| v.is_finite()) {
             return Err(RoadTireError::InvalidPatch("a value is not finite"));
+        }
+        let k = self.params.points;
+        let no_shear = saved.shear == ShearState::default();
+        if !no_shear && !saved.shear.fits(k) {
+            return Err(RoadTireError::InvalidPatch(
+                "the shear state does not fit the contact points or is not finite",
+            ));
         }
         self.outputs = *o;
         self.work.set_active(&saved.active);
+        if no_shear {
+            self.shear.clear();
+        } else {
+            self.shear.clone_from(&saved.shear);
+        }
         Ok(())
     }
 
@@ -452,8 +529,9 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     }
 
     /// One substep of `h` that ends with the hub at `hub`: the free response, the implicit
-    /// tread solve, then the ring stepped with the solved loads.
-    fn substep(&mut self, h: f64, hub: &HubMotion) -> Result<SolveReport, RoadTireError> {
+    /// tread solve, then the ring stepped with the solved loads. With the hub's start `from`
+    /// (the shear acting), the bristles are solved too (docs/road.md, "Tread shear").
+    fn substep(&mut self, h: f64, hub: &HubMotion, from: Option<&HubMotion>) -> Result<SolveReport, RoadTireError> {
         let key = (h.to_bits(), self.omega.to_bits());
         let (k, omega) = (self.params.points, self.omega);
         // dw/dphi by differences between neighbouring points (one-sided at the ends).
@@ -483,9 +561,38 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             if let Some(maps) = b.maps_of.as_mut() {
                 maps.clear();
             }
+            if from.is_some() {
+                let sb = &mut b.shear;
+                sb.v_radial.resize(k * k, 0.0);
+                sb.v_tangential.resize(k * k, 0.0);
+                self.ring.tangential_influence(h, &self.angles, &mut sb.v_radial, &mut sb.v_tangential);
+            }
+        } else if from.is_some() && self.buffers.shear.v_radial.len() != k * k {
+            let sb = &mut self.buffers.shear;
+            sb.v_radial.resize(k * k, 0.0);
+            sb.v_tangential.resize(k * k, 0.0);
+            self.ring.tangential_influence(h, &self.angles, &mut sb.v_radial, &mut sb.v_tangential);
         }
         let b = &mut self.buffers;
         self.ring.free_response(h, &self.angles, &mut b.w_free, &mut b.dw_free).map_err(RoadTireError::Ring)?;
+        if from.is_some() {
+            // The last substep's shear loads, held into this one, in the normal solve's free response.
+            let sb = &mut b.shear;
+            sb.v_now.resize(k, 0.0);
+            sb.v_free.resize(k, 0.0);
+            self.ring.tangential_deflection(&self.angles, &mut sb.v_now);
+            self.ring.free_tangential(h, &self.angles, &mut sb.v_free).map_err(RoadTireError::Ring)?;
+            sb.w_free_plain.clone_from(&b.w_free);
+            let inf = &self.influence;
+            let (radial, tangential) = (&self.shear.radial_load, &self.shear.tangential_load);
+            for j in (0..k).filter(|&j| radial[j] != 0.0 || tangential[j] != 0.0) {
+                for i in 0..k {
+                    let e = i * k + j;
+                    b.w_free[i] += inf.w_radial[e] * radial[j] + inf.w_tangential[e] * tangential[j];
+                    b.dw_free[i] += inf.dw_radial[e] * radial[j] + inf.dw_tangential[e] * tangential[j];
+                }
+            }
+        }
         self.sample_road(hub);
         let b = &mut self.buffers;
         // The K x K maps depend on the influence and on the points' projections only: entry
@@ -573,9 +680,152 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             *radial = u * g.radial;
             *tangential = u * g.tangential;
         }
+        if let Some(from) = from {
+            self.solve_shear(h, from, hub);
+        }
+        let b = &mut self.buffers;
         self.ring.step_loaded(h, &self.angles, &b.radial, &b.tangential).map_err(RoadTireError::Ring)?;
         self.outputs = patch_outputs(b, self.work.depths());
+        if from.is_some() {
+            self.add_shear_outputs();
+        }
         Ok(report)
+    }
+
+    /// The bristles over a substep of `h` with the hub from `from` to `to`, the normal forces
+    /// solved (docs/road.md, "Tread shear", "The solve"): transported, solved with the ring's
+    /// compliance, and their loads added to the ring's (`buffers.radial`, `buffers.tangential`).
+    fn solve_shear(&mut self, h: f64, from: &HubMotion, to: &HubMotion) {
+        let k = self.params.points;
+        let p = self.params.shear;
+        let (omega, r, spacing) = (self.omega, self.ring.radius(), self.params.spacing());
+        let (b, state, inf) = (&mut self.buffers, &mut self.shear, &self.influence);
+        let sb = &mut b.shear;
+        // 1. Transport: the material at phi_i now was at phi_i + omega h at the substep's start.
+        sb.transported.clear();
+        let first = self.angles[0];
+        sb.transported
+            .extend(self.angles.iter().map(|&a| shear::interpolate(&state.deflection, first, spacing, a + omega * h)));
+        // 2. The points in contact and the slip displacement without shear forces.
+        sb.contact.clear();
+        sb.contact.extend((0..k).filter(|&j| b.forces[j] > 0.0));
+        let s = sb.contact.len();
+        // At a point whose upstream neighbour is out of contact the material entered at the
+        // penetration's zero crossing between the two, a share `e` of the spacing upstream: its
+        // deflection is linear from 0 there, and if it entered within the substep (the transport
+        // over it, `courant` spacings, reaches beyond the crossing) it slipped only for the share
+        // e / courant of the substep.
+        let courant = omega.abs() * h / spacing;
+        let depths = self.work.depths();
+        sb.slip_share.clear();
+        for &i in &sb.contact {
+            let upstream = if omega > 0.0 { (i + 1 < k).then_some(i + 1) } else { i.checked_sub(1) };
+            let entry = match upstream {
+                Some(u) if omega != 0.0 && b.forces[u] <= 0.0 => {
+                    let (di, du) = (depths[i], depths[u]);
+                    Some(if di - du > 0.0 { (di / (di - du)).clamp(0.0, 1.0) } else { 1.0 })
+                }
+                _ => None,
+            };
+            sb.slip_share.push(match entry {
+                Some(e) if courant >= e => {
+                    sb.transported[i] = 0.0;
+                    e / courant
+                }
+                Some(e) => {
+                    sb.transported[i] = state.deflection[i] * (1.0 - courant / e);
+                    1.0
+                }
+                None => 1.0,
+            });
+        }
+        sb.sigma0.clear();
+        sb.compliance.clear();
+        sb.compliance.resize(s * s, 0.0);
+        let tangent = |g: &PointGeometry| (g.normal[1], -g.normal[0]);
+        let (dx, dz) = (to.x - from.x, to.z - from.z);
+        for (row, &i) in sb.contact.iter().enumerate() {
+            let gi = &b.geometry[i];
+            let (c, t) = (gi.radial, gi.tangential);
+            let (mut w_end, mut v_end) = (sb.w_free_plain[i], sb.v_free[i]);
+            for &j in &sb.contact {
+                let e = i * k + j;
+                let (lr, lt) = (b.radial[j], b.tangential[j]);
+                w_end += inf.w_radial[e] * lr + inf.w_tangential[e] * lt;
+                v_end += sb.v_radial[e] * lr + sb.v_tangential[e] * lt;
+            }
+            let (tx, tz) = tangent(gi);
+            let share = sb.slip_share[row];
+            let slip = tx * dx + tz * dz - omega * r * h + c * (v_end - sb.v_now[i]) + t * (w_end - b.w_now[i]);
+            sb.sigma0.push(share * slip);
+            for (column, &j) in sb.contact.iter().enumerate() {
+                let e = i * k + j;
+                let gj = &b.geometry[j];
+                // A unit shear force at j: radial load -t_j (toward the hub), tangential c_j.
+                let (lr, lt) = (-gj.tangential, gj.radial);
+                let dv = sb.v_radial[e] * lr + sb.v_tangential[e] * lt;
+                let dw = inf.w_radial[e] * lr + inf.w_tangential[e] * lt;
+                sb.compliance[row * s + column] = share * (c * dv + t * dw);
+            }
+        }
+        // 3. The sticking and sliding forces.
+        let damping_rate = p.damping / h;
+        sb.points.clear();
+        for (row, &i) in sb.contact.iter().enumerate() {
+            let (ds, u) = (self.arc_lengths[i], b.forces[i]);
+            let kappa = ds * (p.stiffness + damping_rate);
+            let slid = state.sliding[i];
+            sb.points.push(ShearPoint {
+                free_force: ds * p.stiffness * sb.transported[i] - kappa * sb.sigma0[row],
+                kappa,
+                limit: if slid { p.mu_slide } else { p.mu } * u,
+                slide: p.mu_slide * u,
+                stuck: !slid,
+            });
+        }
+        sb.forces.clear();
+        sb.forces.resize(s, 0.0);
+        sb.sticking.clear();
+        sb.sticking.resize(s, true);
+        shear::solve_shear(&sb.points, &sb.compliance, &mut sb.work, &mut sb.forces, &mut sb.sticking);
+        // 4. The new deflections and the loads on the ring.
+        state.clear();
+        sb.point_forces.clear();
+        sb.point_forces.resize(k, 0.0);
+        for (row, &i) in sb.contact.iter().enumerate() {
+            let f = sb.forces[row];
+            let ds = self.arc_lengths[i];
+            let sigma = sb.sigma0[row]
+                + sb.compliance[row * s..(row + 1) * s].iter().zip(&sb.forces).map(|(g, f)| g * f).sum::<f64>();
+            state.deflection[i] = if sb.sticking[row] {
+                sb.transported[i] - sigma
+            } else {
+                (f / ds + damping_rate * sb.transported[i]) / (p.stiffness + damping_rate)
+            };
+            state.sliding[i] = !sb.sticking[row];
+            let g = &b.geometry[i];
+            state.radial_load[i] = -f * g.tangential;
+            state.tangential_load[i] = f * g.radial;
+            b.radial[i] += state.radial_load[i];
+            b.tangential[i] += state.tangential_load[i];
+            sb.point_forces[i] = f;
+        }
+    }
+
+    /// The shear's part of the road force and the sliding share, after [`Self::solve_shear`].
+    fn add_shear_outputs(&mut self) {
+        let b = &self.buffers;
+        let (mut loaded, mut sliding) = (0.0, 0.0);
+        for &i in &b.shear.contact {
+            let (g, f) = (&b.geometry[i], b.shear.point_forces[i]);
+            self.outputs.fx += f * g.normal[1];
+            self.outputs.fz -= f * g.normal[0];
+            loaded += self.arc_lengths[i];
+            if self.shear.sliding[i] {
+                sliding += self.arc_lengths[i];
+            }
+        }
+        self.outputs.sliding = if loaded > 0.0 { sliding / loaded } else { 0.0 };
     }
 }
 
@@ -699,6 +949,11 @@ mod tests {
             let (sin, cos) = angle.sin_cos();
             (s[0] * sin - s[1] * cos, s[2] * sin - s[3] * cos)
         }
+        /// The translation's component along e_t.
+        fn v(s: &[f64; 4], angle: f64) -> f64 {
+            let (sin, cos) = angle.sin_cos();
+            s[0] * cos + s[1] * sin
+        }
         fn force(angles: &[f64], radial: &[f64], tangential: &[f64]) -> [f64; 2] {
             let mut f = [0.0; 2];
             for ((a, r), t) in angles.iter().zip(radial).zip(tangential) {
@@ -749,6 +1004,32 @@ mod tests {
         fn deflection(&mut self, angles: &[f64], w: &mut [f64]) {
             for (w, &a) in w.iter_mut().zip(angles) {
                 *w = Self::w(&self.state, a).0;
+            }
+        }
+        fn tangential_deflection(&mut self, angles: &[f64], v: &mut [f64]) {
+            for (v, &a) in v.iter_mut().zip(angles) {
+                *v = Self::v(&self.state, a);
+            }
+        }
+        fn free_tangential(&mut self, h: f64, angles: &[f64], v: &mut [f64]) -> Result<(), String> {
+            let s = self.advance(h, [0.0; 2]);
+            for (v, &a) in v.iter_mut().zip(angles) {
+                *v = Self::v(&s, a);
+            }
+            Ok(())
+        }
+        fn tangential_influence(&mut self, h: f64, angles: &[f64], radial: &mut [f64], tangential: &mut [f64]) {
+            let k = angles.len();
+            let rest = RigidRing { accel: [0.0; 2], ..Default::default() };
+            for (j, &aj) in angles.iter().enumerate() {
+                let (sr, st) = (
+                    rest.advance(h, Self::force(&[aj], &[1.0], &[0.0])),
+                    rest.advance(h, Self::force(&[aj], &[0.0], &[1.0])),
+                );
+                for (i, &ai) in angles.iter().enumerate() {
+                    radial[i * k + j] = Self::v(&sr, ai);
+                    tangential[i * k + j] = Self::v(&st, ai);
+                }
             }
         }
         fn step_loaded(&mut self, h: f64, angles: &[f64], radial: &[f64], tangential: &[f64]) -> Result<(), String> {
