@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{2f1c1cf5-1289-5148-9cdc-5f19bc688e8d}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{5074d63e-9448-5778-beb1-7ec567223310}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -383,6 +383,30 @@
     <ScalarVariable name="ring.w[72]" valueReference="108" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="tread.shear" valueReference="109" description="Tread shear with Coulomb friction (docs/road.md, &quot;Tread shear&quot;): false = the frictionless tread (the default, which keeps existing models as they were); true, the recommended setting, transmits braking, driving and rolling-resistance forces with the spin prescribed by omega" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.kx" valueReference="110" description="Tread shear stiffness per metre of circumference per metre of shear deflection; the default gives a slip stiffness C_Fkappa of about 21 Fz at 4 kN (MF sets of passenger tires: 20-22)" causality="parameter" variability="fixed">
+      <Real unit="N/m2" start="4800000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.cx" valueReference="111" description="Tread shear damping per metre of circumference" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.mu" valueReference="112" description="Adhesion (static) friction coefficient of the tread on the road (1 = dry asphalt); 0 = frictionless" causality="parameter" variability="fixed">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.mu_slide" valueReference="113" description="Sliding (kinetic) friction coefficient, at most tread.mu" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.sliding" valueReference="114" description="Share of the loaded length that slides (0 without shear)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="slip.kappa" valueReference="115" description="Longitudinal slip (omega wheel.re - hub.vx) / |hub.vx| at the end of the last step (ISO 8855: negative braking); 0 below 0.1 m/s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.re" valueReference="116" description="Rolling radius: hub.vx / omega at which the tread rolls without slip (the ring&apos;s radius)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -467,6 +491,9 @@
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -550,6 +577,9 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -51,6 +51,15 @@ pub enum Binding {
     RoadZ,
     /// ring.w[k + 1], at 2 pi k / 72 from the downward vertical.
     RingW(usize),
+    // The tread in shear (docs/road.md, "Tread shear").
+    TreadShear,
+    TreadShearStiffness,
+    TreadShearDamping,
+    TreadMu,
+    TreadMuSlide,
+    ContactSliding,
+    SlipKappa,
+    WheelRe,
 }
 
 /// A variable of the table.
@@ -175,6 +184,40 @@ pub fn variables() -> Vec<RoadVariable> {
     for k in 0..PROFILE_POINTS {
         let text = format!("Radial ring displacement at {} deg from the downward vertical", k * 360 / PROFILE_POINTS);
         t.push(format!("ring.w[{}]", k + 1), Output, output("m"), B::RingW(k), text);
+    }
+    // The tread in shear, after the rest so that the value references above stay.
+    let shear = c.shear;
+    let text = "Tread shear with Coulomb friction (docs/road.md, \"Tread shear\"): false = the frictionless tread \
+                (the default, which keeps existing models as they were); true, the recommended setting, transmits \
+                braking, driving and rolling-resistance forces with the spin prescribed by omega";
+    t.push("tread.shear", Parameter, Kind::Boolean { start: shear.enabled }, B::TreadShear, text);
+    let text = "Tread shear stiffness per metre of circumference per metre of shear deflection; the default gives \
+                a slip stiffness C_Fkappa of about 21 Fz at 4 kN (MF sets of passenger tires: 20-22)";
+    t.push("tread.kx", Parameter, real("N/m2", Some(shear.stiffness)), B::TreadShearStiffness, text);
+    let text = "Tread shear damping per metre of circumference";
+    t.push("tread.cx", Parameter, real("N.s/m2", Some(shear.damping)), B::TreadShearDamping, text);
+    let text = "Adhesion (static) friction coefficient of the tread on the road (1 = dry asphalt); 0 = frictionless";
+    t.push("tread.mu", Parameter, real("1", Some(shear.mu)), B::TreadMu, text);
+    let text = "Sliding (kinetic) friction coefficient, at most tread.mu";
+    t.push("tread.mu_slide", Parameter, real("1", Some(shear.mu_slide)), B::TreadMuSlide, text);
+    let shear_outputs = [
+        ("contact.sliding", "1", B::ContactSliding, "Share of the loaded length that slides (0 without shear)"),
+        (
+            "slip.kappa",
+            "1",
+            B::SlipKappa,
+            "Longitudinal slip (omega wheel.re - hub.vx) / |hub.vx| at the end of the last step (ISO 8855: negative \
+             braking); 0 below 0.1 m/s",
+        ),
+        (
+            "wheel.re",
+            "m",
+            B::WheelRe,
+            "Rolling radius: hub.vx / omega at which the tread rolls without slip (the ring's radius)",
+        ),
+    ];
+    for (name, unit, binding, text) in shear_outputs {
+        t.push(name, Output, output(unit), binding, text);
     }
     t.build()
 }

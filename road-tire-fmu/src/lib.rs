@@ -216,6 +216,10 @@ impl RoadTireModel {
             Binding::ContactArc => c.arc = value,
             Binding::ContactSubstep => c.substep = value,
             Binding::ContactPoints => c.points = value as usize,
+            Binding::TreadShearStiffness => c.shear.stiffness = value,
+            Binding::TreadShearDamping => c.shear.damping = value,
+            Binding::TreadMu => c.shear.mu = value,
+            Binding::TreadMuSlide => c.shear.mu_slide = value,
             _ => return Err("not a contact parameter".into()),
         }
         c.validate().map_err(|e| format!("{e}; the value was not set"))?;
@@ -238,6 +242,9 @@ impl RoadTireModel {
             Binding::ContactPenetration => patch.penetration,
             Binding::RoadZ => tire.road_height(),
             Binding::RingW(k) => tire.ring().ring().radial_displacement_at(TAU * k as f64 / PROFILE_POINTS as f64),
+            Binding::ContactSliding => patch.sliding,
+            Binding::SlipKappa => patch.slip,
+            Binding::WheelRe => self.ring.radius,
             _ => f64::NAN,
         }
     }
@@ -342,6 +349,10 @@ impl FmuModel for RoadTireModel {
                 Binding::TreadEdgeRadius => self.contact.edge_radius,
                 Binding::ContactArc => self.contact.arc,
                 Binding::ContactSubstep => self.contact.substep,
+                Binding::TreadShearStiffness => self.contact.shear.stiffness,
+                Binding::TreadShearDamping => self.contact.shear.damping,
+                Binding::TreadMu => self.contact.shear.mu,
+                Binding::TreadMuSlide => self.contact.shear.mu_slide,
                 Binding::Omega => omega,
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
@@ -369,7 +380,11 @@ impl FmuModel for RoadTireModel {
     }
 
     fn get_boolean(&self, var: &RoadVariable) -> Option<bool> {
-        (var.binding == Binding::InitEquilibrium).then_some(self.init_equilibrium)
+        match var.binding {
+            Binding::InitEquilibrium => Some(self.init_equilibrium),
+            Binding::TreadShear => Some(self.contact.shear.enabled),
+            _ => None,
+        }
     }
 
     fn get_string(&self, var: &RoadVariable) -> Option<String> {
@@ -397,7 +412,11 @@ impl FmuModel for RoadTireModel {
             | Binding::TreadDamping
             | Binding::TreadEdgeRadius
             | Binding::ContactArc
-            | Binding::ContactSubstep) => self.set_contact(b, value),
+            | Binding::ContactSubstep
+            | Binding::TreadShearStiffness
+            | Binding::TreadShearDamping
+            | Binding::TreadMu
+            | Binding::TreadMuSlide) => self.set_contact(b, value),
             b => {
                 let mut hub = self.hub().0;
                 let Some(field) = hub_field(&mut hub, b) else { return Err(format!("{} cannot be set", var.name)) };
@@ -429,6 +448,7 @@ impl FmuModel for RoadTireModel {
     fn set_boolean(&mut self, var: &RoadVariable, value: bool) -> Result<(), String> {
         match var.binding {
             Binding::InitEquilibrium => self.init_equilibrium = value,
+            Binding::TreadShear => self.contact.shear.enabled = value,
             _ => return Err(var.not_of_type("Boolean")),
         }
         Ok(())

@@ -278,7 +278,13 @@ fn a_hub_started_below_the_road_settles_with_finite_forces_and_warns_at_its_firs
 fn contact_parameters_out_of_range_are_refused_naming_the_value_and_the_old_value_is_kept() {
     // In initialization mode, where parameters may be set and read.
     let fmu = on_the_plank(None, true);
-    let bad: [(&str, f64, &str); 6] = [
+    let bad: [(&str, f64, &str); 11] = [
+        ("tread.kx", 0.0, "finite and > 0"),
+        ("tread.kx", -1.0, "finite and > 0"),
+        ("tread.cx", -1.0, "finite and >= 0"),
+        ("tread.mu", -0.5, "finite and >= 0"),
+        // Above the adhesion's 1.0: kinetic friction is at most the static one.
+        ("tread.mu_slide", 1.5, "finite, >= 0 and at most tread.mu"),
         ("tread.k", 0.0, "finite and > 0"),
         ("tread.c", -1.0, "finite and >= 0"),
         ("tread.edge_radius", -0.001, "finite and >= 0"),

@@ -23,4 +23,4 @@ pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, po
 pub use params::{ContactParameter, ContactParameterError, ContactParameters, ShearParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;
-pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError};
+pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError, slip};

@@ -78,6 +78,20 @@ pub struct PatchOutputs {
     /// The share of the loaded length that slides (0 without shear).
     #[serde(default)]
     pub sliding: f64,
+    /// The longitudinal slip at the end of the step (ISO 8855, [`slip`]).
+    #[serde(default)]
+    pub slip: f64,
+}
+
+/// Below this hub speed [m/s] the slip is 0: it is a ratio to the speed, the shear a state that
+/// needs none.
+pub const SLIP_SPEED_FLOOR: f64 = 0.1;
+
+/// The longitudinal slip (ISO 8855: negative braking) `(omega re - vx) / |vx|` of the hub speed
+/// along the road `vx` at the spin `omega` and rolling radius `re` (docs/road.md, "Tread shear");
+/// 0 below [`SLIP_SPEED_FLOOR`].
+pub fn slip(vx: f64, omega: f64, re: f64) -> f64 {
+    if vx.abs() < SLIP_SPEED_FLOOR { 0.0 } else { (omega * re - vx) / vx.abs() }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -409,6 +423,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         }
         self.outputs.unconverged_solves = unconverged;
         self.hub = start.advanced(step);
+        self.outputs.slip = slip(self.hub.vx, self.omega, self.ring.radius());
         self.time += step;
         Ok(())
     }
@@ -490,7 +505,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if saved.active.len() != self.params.points {
             return Err(RoadTireError::InvalidPatch("the number of contact points differs"));
         }
-        if ![o.fx, o.fz, o.x, o.length, o.penetration, o.sliding].iter().all(|v| v.is_finite()) {
+        if ![o.fx, o.fz, o.x, o.length, o.penetration, o.sliding, o.slip].iter().all(|v| v.is_finite()) {
             return Err(RoadTireError::InvalidPatch("a value is not finite"));
         }
         let k = self.params.points;
