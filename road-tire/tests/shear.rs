@@ -229,7 +229,8 @@ fn free_rolling_resistance_with_the_default_damping() {
 #[test]
 fn the_static_longitudinal_stiffness_and_the_relaxation_length() {
     // The wheel held (omega = 0), the hub pushed forward by 1 mm over 20 ms and held: the tread
-    // sticks, and C_x = -dFx/dx is the bristles and the ring in series.
+    // sticks, and C_x = -dFx/dx is the bristles and the ring in series; the force holds without
+    // creep.
     let base = ContactParameters::default();
     let params = shear_on(base);
     let r = TireParameters::default().radius;
@@ -246,6 +247,17 @@ fn the_static_longitudinal_stiffness_and_the_relaxation_length() {
     let o = *t.outputs();
     assert_eq!(o.sliding, 0.0);
     let stiffness = -o.fx / push;
+    // Held for 3 s more at standstill: the bristles stick and nothing creeps (the held force
+    // steady to 1e-6 of itself; the ring has settled to e^-30 by then).
+    let mut held = t.clone();
+    for k in 0..3000 {
+        held.set_hub(HubMotion { x: push, z: r - DEFLECTION_4KN, ..Default::default() }).unwrap();
+        held.step(1e-3).unwrap();
+        if k % 500 == 499 {
+            assert!((held.outputs().fx - o.fx).abs() < 1e-6 * o.fx.abs(), "{k}: {} vs {}", held.outputs().fx, o.fx);
+            assert_eq!(held.outputs().sliding, 0.0);
+        }
+    }
     // The slip stiffness at the same load, and the relaxation length it gives.
     let slip_stiffness = -steady(params, 10.0, -1e-3).0.fx / 1e-3;
     let relaxation = slip_stiffness / stiffness;
