@@ -20,7 +20,7 @@ pub mod solve;
 pub mod tire;
 
 pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry};
-pub use params::{ContactParameter, ContactParameterError, ContactParameters, ShearParameters};
+pub use params::{ContactParameter, ContactParameterError, ContactParameters, ShearParameters, WheelParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;
-pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError, slip};
+pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError, WheelState, slip};

@@ -22,6 +22,25 @@ pub struct ContactParameters {
     pub edge_radius: f64,
     /// The tread's shear and friction (docs/road.md, "Tread shear"), off by default.
     pub shear: ShearParameters,
+    /// The wheel's spin: prescribed by default (docs/road.md, "The wheel").
+    pub wheel: WheelParameters,
+}
+
+/// The wheel's spin (docs/road.md, "The wheel"): prescribed (`omega` an input), or free, a state
+/// driven by a drive torque and held back by a brake and the tread through the ring.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct WheelParameters {
+    /// Whether the spin is a state (`wheel.spin` = 2).
+    pub free: bool,
+    /// Rim, hub and brake disc about the axle, without the ring [kg m^2] (`wheel.inertia`).
+    pub inertia: f64,
+}
+
+impl Default for WheelParameters {
+    fn default() -> Self {
+        Self { free: false, inertia: DEFAULT_WHEEL_INERTIA }
+    }
 }
 
 /// The tread in shear: a bristle per contact point along the road's tangent, capped by Coulomb
@@ -71,6 +90,7 @@ impl Default for ContactParameters {
             substep: 2.5e-4,
             edge_radius: DEFAULT_EDGE_RADIUS,
             shear: ShearParameters::default(),
+            wheel: WheelParameters::default(),
         }
     }
 }
@@ -92,6 +112,9 @@ pub const DEFAULT_SHEAR_STIFFNESS: f64 = 4.8e6;
 pub const DEFAULT_MU: f64 = 1.0;
 /// Kinetic friction of rubber on dry asphalt, some 20 % below the peak.
 pub const DEFAULT_MU_SLIDE: f64 = 0.8;
+/// A 14-inch steel rim (about 7 kg at a radius of gyration of about 0.16 m: 0.18 kg m^2) with
+/// its hub and brake disc (about 0.1 kg m^2): an estimate (docs/road.md, "The wheel").
+pub const DEFAULT_WHEEL_INERTIA: f64 = 0.3;
 /// The most contact points a tire takes (the solve is dense in the points).
 pub const MAX_POINTS: usize = 201;
 
@@ -108,6 +131,7 @@ pub enum ContactParameter {
     ShearDamping,
     Mu,
     MuSlide,
+    WheelInertia,
 }
 
 impl ContactParameter {
@@ -124,6 +148,7 @@ impl ContactParameter {
             ContactParameter::ShearDamping => "tread.cx",
             ContactParameter::Mu => "tread.mu",
             ContactParameter::MuSlide => "tread.mu_slide",
+            ContactParameter::WheelInertia => "wheel.inertia",
         }
     }
 }
@@ -179,6 +204,9 @@ impl ContactParameters {
         // Kinetic friction above the static one would make a sliding point stick again at once.
         if !(shear.mu_slide.is_finite() && shear.mu_slide >= 0.0 && shear.mu_slide <= shear.mu) {
             return fail(MuSlide, shear.mu_slide, "finite, >= 0 and at most tread.mu");
+        }
+        if !(self.wheel.inertia.is_finite() && self.wheel.inertia > 0.0) {
+            return fail(WheelInertia, self.wheel.inertia, "finite and > 0");
         }
         Ok(())
     }

@@ -128,6 +128,15 @@ impl PatchRing for RingPatch {
         self.ring.settling_time()
     }
 
+    fn hub_moment(&self) -> f64 {
+        self.ring.axle_load().my
+    }
+
+    fn polar_inertia(&self) -> f64 {
+        let r = self.ring.parameters().radius;
+        self.ring.parameters().ring_mass() * r * r
+    }
+
     fn rollback(&mut self) {
         // The saved state came from this ring: it is accepted again.
         let _ = self.ring.set_dynamic_state(&self.saved);

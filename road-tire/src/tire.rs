@@ -57,6 +57,23 @@ pub trait PatchRing {
     /// A time after which every mode has decayed to nothing (e^-50 of its start), or `None`
     /// for an undamped ring, which has no steady state to settle into.
     fn settling_time(&mut self) -> Option<f64>;
+    /// The ring's moment on the hub (the rim) about y, ISO 8855 [N m]: `axle.My`.
+    fn hub_moment(&self) -> f64;
+    /// The ring's polar moment of inertia about the axle [kg m^2].
+    fn polar_inertia(&self) -> f64;
+}
+
+/// The free wheel's state and inputs (docs/road.md, "The wheel").
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WheelState {
+    /// The rim's angle [rad], positive rolling forward, from the start.
+    pub angle: f64,
+    /// Drive torque on the rim about +y [N m].
+    pub torque: f64,
+    /// The brake's friction torque capacity [N m, >= 0].
+    pub brake: f64,
+    /// The spin the influence was built at (see [`SPIN_TOLERANCE`]).
+    pub spin_of_influence: f64,
 }
 
 /// The road force on the tire and the patch, after a step.
@@ -112,6 +129,8 @@ pub enum RoadTireError {
     },
     /// A saved patch that does not fit this tire.
     InvalidPatch(&'static str),
+    /// A brake torque that is negative or not finite.
+    NegativeBrake(f64),
 }
 
 /// What of the patch a saved state carries beyond the ring: the outputs of the last step and
@@ -123,6 +142,9 @@ pub struct SavedPatch {
     /// The bristles (empty for a tire without shear).
     #[serde(default)]
     pub shear: ShearState,
+    /// The free wheel (zero for a prescribed spin).
+    #[serde(default)]
+    pub wheel: WheelState,
 }
 
 impl fmt::Display for RoadTireError {
@@ -136,6 +158,12 @@ impl fmt::Display for RoadTireError {
                 write!(f, "the ring has no damping (damping.zeta = 0), so it has no steady state to settle into")
             }
             RoadTireError::InvalidPatch(why) => write!(f, "invalid saved patch: {why}"),
+            RoadTireError::NegativeBrake(b) => {
+                write!(
+                    f,
+                    "input wheel.brake = {b} is out of range: it must be finite and >= 0 (a friction torque capacity)"
+                )
+            }
             RoadTireError::TooManySubsteps { step, substep } => write!(
                 f,
                 "a step of {step} s in substeps of contact.h = {substep} s would take more than {MAX_SUBSTEPS} substeps; \
@@ -286,7 +314,15 @@ pub struct RoadTire<R, S> {
     /// The bristles, and their state at the start of the step (put back like the active set).
     shear: ShearState,
     shear_at_step_start: ShearState,
+    wheel: WheelState,
+    /// The spin the influence was built at, in free spin (kept while the spin stays within
+    /// [`SPIN_TOLERANCE`] of it).
+    influence_omega: f64,
 }
+
+/// The relative change of a free spin beyond which the influence is rebuilt (and 0.05 rad/s at
+/// the least): the ring's step is exact at every spin, the solve's maps one rebuild behind.
+pub const SPIN_TOLERANCE: f64 = 5e-3;
 
 impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     pub fn new(ring: R, road: S, params: ContactParameters) -> Result<Self, RoadTireError> {
@@ -312,6 +348,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             active_at_step_start: Vec::with_capacity(k),
             shear: ShearState::with_points(k),
             shear_at_step_start: ShearState::with_points(k),
+            wheel: WheelState::default(),
+            influence_omega: 0.0,
             outputs: PatchOutputs::default(),
         })
     }
@@ -371,6 +409,24 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         Ok(())
     }
 
+    /// The free wheel's drive torque and brake capacity [N m], held over the next steps; refused,
+    /// changing nothing, if not finite or the brake negative.
+    pub fn set_wheel_torques(&mut self, torque: f64, brake: f64) -> Result<(), RoadTireError> {
+        if !torque.is_finite() {
+            return Err(RoadTireError::NonFiniteInput { name: "wheel.torque", value: torque });
+        }
+        if !(brake.is_finite() && brake >= 0.0) {
+            return Err(RoadTireError::NegativeBrake(brake));
+        }
+        (self.wheel.torque, self.wheel.brake) = (torque, brake);
+        Ok(())
+    }
+
+    /// The free wheel's angle and inputs.
+    pub fn wheel(&self) -> &WheelState {
+        &self.wheel
+    }
+
     /// The patch of the last step.
     pub fn outputs(&self) -> &PatchOutputs {
         &self.outputs
@@ -405,10 +461,21 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if shear {
             self.shear_at_step_start.clone_from(&self.shear);
         }
+        let free = self.params.wheel.free;
+        let (omega_at_start, wheel_at_start) = (self.omega, self.wheel);
         let mut unconverged = 0;
         for s in 1..=count as usize {
             let from = start.advanced(h * (s - 1) as f64);
-            match self.substep(h, &start.advanced(h * s as f64), shear.then_some(&from)) {
+            let result = if free {
+                self.ring.set_motion(self.omega, start.ax, start.az).map_err(RoadTireError::Ring).and_then(|()| {
+                    let report = self.substep(h, &start.advanced(h * s as f64), shear.then_some(&from))?;
+                    self.advance_spin(h);
+                    Ok(report)
+                })
+            } else {
+                self.substep(h, &start.advanced(h * s as f64), shear.then_some(&from))
+            };
+            match result {
                 Ok(report) => unconverged += usize::from(!report.converged),
                 Err(e) => {
                     self.ring.rollback();
@@ -417,6 +484,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
                     if shear {
                         self.shear.clone_from(&self.shear_at_step_start);
                     }
+                    (self.omega, self.wheel) = (omega_at_start, wheel_at_start);
                     return Err(e);
                 }
             }
@@ -491,7 +559,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     /// The patch beyond the ring, for a saved state.
     pub fn saved_patch(&self) -> SavedPatch {
         let shear = if self.params.shear.active() { self.shear.clone() } else { ShearState::default() };
-        SavedPatch { outputs: self.outputs, active: self.work.active().to_vec(), shear }
+        let wheel = WheelState { spin_of_influence: self.influence_omega, ..self.wheel };
+        SavedPatch { outputs: self.outputs, active: self.work.active().to_vec(), shear, wheel }
     }
 
     /// The bristles' state (docs/road.md, "Tread shear").
@@ -515,6 +584,12 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
                 "the shear state does not fit the contact points or is not finite",
             ));
         }
+        let w = &saved.wheel;
+        if ![w.angle, w.torque, w.brake, w.spin_of_influence].iter().all(|v| v.is_finite()) || w.brake < 0.0 {
+            return Err(RoadTireError::InvalidPatch("the wheel's state is not finite or its brake negative"));
+        }
+        self.wheel = *w;
+        self.influence_omega = w.spin_of_influence;
         self.outputs = *o;
         self.work.set_active(&saved.active);
         if no_shear {
@@ -547,7 +622,19 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
     /// tread solve, then the ring stepped with the solved loads. With the hub's start `from`
     /// (the shear acting), the bristles are solved too (docs/road.md, "Tread shear").
     fn substep(&mut self, h: f64, hub: &HubMotion, from: Option<&HubMotion>) -> Result<SolveReport, RoadTireError> {
-        let key = (h.to_bits(), self.omega.to_bits());
+        // A free spin changes at every substep: the influence follows it beyond a tolerance.
+        let key_omega = if self.params.wheel.free {
+            let kept = self.influence_omega;
+            // At rest exactly: a wheel held by its brake must not creep on maps of a spin it had.
+            let stopped = self.omega == 0.0 && kept != 0.0;
+            if stopped || (self.omega - kept).abs() > SPIN_TOLERANCE * self.omega.abs().max(10.0) {
+                self.influence_omega = self.omega;
+            }
+            self.influence_omega
+        } else {
+            self.omega
+        };
+        let key = (h.to_bits(), key_omega.to_bits());
         let (k, omega) = (self.params.points, self.omega);
         // dw/dphi by differences between neighbouring points (one-sided at the ends).
         let spacing = self.params.spacing();
@@ -705,6 +792,25 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
             self.add_shear_outputs();
         }
         Ok(report)
+    }
+
+    /// The free spin over a substep of `h` after the ring's step (docs/road.md, "The wheel"):
+    /// `I domega/dt = torque + axle.My - brake`, the brake a friction torque that opposes the
+    /// spin, never reverses it, and holds the rim at rest up to its capacity. I is the rim's and
+    /// the ring's (whose rigid rotation follows the rim: the ring carries no Euler term).
+    fn advance_spin(&mut self, h: f64) {
+        let inertia = self.params.wheel.inertia + self.ring.polar_inertia();
+        let (omega, brake) = (self.omega, self.wheel.brake);
+        let net = self.wheel.torque + self.ring.hub_moment();
+        let next = if omega == 0.0 {
+            if net.abs() <= brake { 0.0 } else { h * (net - brake * net.signum()) / inertia }
+        } else {
+            let braked = omega + h * (net - brake * omega.signum()) / inertia;
+            // Through zero within the substep: the rim stops there if the brake holds it.
+            if braked.signum() != omega.signum() && net.abs() <= brake { 0.0 } else { braked }
+        };
+        self.wheel.angle += 0.5 * h * (omega + next);
+        self.omega = next;
     }
 
     /// The bristles over a substep of `h` with the hub from `from` to `to`, the normal forces
@@ -1064,6 +1170,13 @@ mod tests {
         fn settling_time(&mut self) -> Option<f64> {
             // e^-50 at the decay rate c / 2m.
             Some(50.0 * 2.0 * M / C)
+        }
+        fn hub_moment(&self) -> f64 {
+            // A translation only: no moment on the hub.
+            0.0
+        }
+        fn polar_inertia(&self) -> f64 {
+            M * R * R
         }
     }
 
