@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{5074d63e-9448-5778-beb1-7ec567223310}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{1fd7cceb-b2fe-5f3a-be1e-275d9edc66db}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -11,6 +11,9 @@
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
@@ -137,7 +140,7 @@
     <ScalarVariable name="hub.az" valueReference="26" description="Wheel-centre acceleration, z up, without gravity" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="27" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
+    <ScalarVariable name="omega" valueReference="27" description="Wheel spin, positive = rolling forward; with wheel.spin = 2 only the start of the free spin (not used after)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle.Fx" valueReference="28" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
@@ -407,6 +410,24 @@
     <ScalarVariable name="wheel.re" valueReference="116" description="Rolling radius: hub.vx / omega at which the tread rolls without slip (the ring&apos;s radius)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="wheel.spin" valueReference="117" description="1 = spin prescribed by omega (the default, which keeps existing models as they were); 2 = free: the rim&apos;s spin is a state driven by wheel.torque and held back by wheel.brake and the tread (needs tread.shear), started at omega, which is not used after the start (recommended with tread.shear)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.inertia" valueReference="118" description="Free spin: rim, hub and brake disc about the axle, without the ring (which the model carries)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque" valueReference="119" description="Free spin: drive torque on the rim about +y (positive drives forward)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.brake" valueReference="120" description="Free spin: the brake&apos;s friction torque capacity (&gt;= 0): it opposes the spin and holds the rim at rest up to this torque" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.omega" valueReference="121" description="The rim&apos;s spin at the end of the last step (omega when prescribed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.angle" valueReference="122" description="Free spin: the rim&apos;s angle from the start, positive rolling forward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -494,6 +515,8 @@
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -580,6 +603,8 @@
       <Unknown index="115"/>
       <Unknown index="116"/>
       <Unknown index="117"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -60,7 +60,19 @@ pub enum Binding {
     ContactSliding,
     SlipKappa,
     WheelRe,
+    // The wheel's spin (docs/road.md, "The wheel").
+    WheelSpin,
+    WheelInertia,
+    WheelTorque,
+    WheelBrake,
+    WheelOmega,
+    WheelAngle,
 }
+
+/// Value of `wheel.spin` for a spin prescribed by `omega` (the default).
+pub const SPIN_PRESCRIBED: i32 = 1;
+/// Value of `wheel.spin` for a free spin, a state.
+pub const SPIN_FREE: i32 = 2;
 
 /// A variable of the table.
 pub type RoadVariable = Variable<Binding>;
@@ -70,6 +82,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
     Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
     Unit { name: "m2", kg: 0, m: 2, s: 0, rad: 0 },
+    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
     Unit { name: "kg/m3", kg: 1, m: -3, s: 0, rad: 0 },
     Unit { name: "N.m2", kg: 1, m: 3, s: -2, rad: 0 },
     Unit { name: "Pa", kg: 1, m: -1, s: -2, rad: 0 },
@@ -157,7 +170,12 @@ pub fn variables() -> Vec<RoadVariable> {
         ("hub.vz", "m/s", B::HubVz, "Wheel-centre velocity, z up"),
         ("hub.ax", "m/s2", B::HubAx, "Wheel-centre acceleration along the road"),
         ("hub.az", "m/s2", B::HubAz, "Wheel-centre acceleration, z up, without gravity"),
-        ("omega", "rad/s", B::Omega, "Wheel spin, positive = rolling forward"),
+        (
+            "omega",
+            "rad/s",
+            B::Omega,
+            "Wheel spin, positive = rolling forward; with wheel.spin = 2 only the start of the free spin (not used after)",
+        ),
     ];
     let start = |b: Binding| match b {
         B::HubZ => d.radius,
@@ -217,6 +235,33 @@ pub fn variables() -> Vec<RoadVariable> {
         ),
     ];
     for (name, unit, binding, text) in shear_outputs {
+        t.push(name, Output, output(unit), binding, text);
+    }
+    // The wheel's spin, after the shear.
+    let spin = Kind::Integer { start: SPIN_PRESCRIBED, min: SPIN_PRESCRIBED, max: SPIN_FREE };
+    let text = "1 = spin prescribed by omega (the default, which keeps existing models as they were); 2 = free: the \
+                rim's spin is a state driven by wheel.torque and held back by wheel.brake and the tread (needs \
+                tread.shear), started at omega, which is not used after the start (recommended with tread.shear)";
+    t.push("wheel.spin", Parameter, spin, B::WheelSpin, text);
+    let text = "Free spin: rim, hub and brake disc about the axle, without the ring (which the model carries)";
+    t.push("wheel.inertia", Parameter, real("kg.m2", Some(c.wheel.inertia)), B::WheelInertia, text);
+    let wheel_inputs = [
+        ("wheel.torque", B::WheelTorque, "Free spin: drive torque on the rim about +y (positive drives forward)"),
+        (
+            "wheel.brake",
+            B::WheelBrake,
+            "Free spin: the brake's friction torque capacity (>= 0): it opposes the spin and holds the rim at rest up \
+             to this torque",
+        ),
+    ];
+    for (name, binding, text) in wheel_inputs {
+        t.push(name, Input, real("N.m", Some(0.0)), binding, text);
+    }
+    let wheel_outputs = [
+        ("wheel.omega", "rad/s", B::WheelOmega, "The rim's spin at the end of the last step (omega when prescribed)"),
+        ("wheel.angle", "rad", B::WheelAngle, "Free spin: the rim's angle from the start, positive rolling forward"),
+    ];
+    for (name, unit, binding, text) in wheel_outputs {
         t.push(name, Output, output(unit), binding, text);
     }
     t.build()

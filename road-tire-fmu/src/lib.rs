@@ -10,7 +10,10 @@
 
 pub mod description;
 
-use description::{Binding, INFO, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, RoadVariable, variables};
+use description::{
+    Binding, INFO, PROFILE_POINTS, PROPAGATOR_EXACT, PROPAGATOR_PERTURBATION, RoadVariable, SPIN_FREE, SPIN_PRESCRIBED,
+    variables,
+};
 use fmu_kit::{CallResult, FmiState, FmuModel, Generated, Logger, ModelInfo, OK, WARNING};
 use ref_ring::{PropagatorKind, RingTire, TireParameters};
 use ref_road::Road;
@@ -59,6 +62,8 @@ pub struct RoadTireModel {
     resources: Option<PathBuf>,
     /// The hub and spin as set before initialization; from then on the tire holds them.
     pending: (HubMotion, f64),
+    /// wheel.torque and wheel.brake as set before initialization.
+    pending_wheel: (f64, f64),
     /// Input derivatives set for the next step, in the order of [`derivative_slot`].
     derivatives: [Option<f64>; 4],
     start_time: f64,
@@ -77,8 +82,10 @@ pub struct Settable {
     road_file: String,
     road: Arc<RoadSurface>,
     pending: (HubMotion, f64),
+    pending_wheel: (f64, f64),
     derivatives: [Option<f64>; 4],
     hub: Option<(HubMotion, f64)>,
+    wheel: Option<(f64, f64)>,
 }
 
 const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input); restore an earlier FMU \
@@ -126,10 +133,19 @@ impl RoadTireModel {
             road: flat_road(),
             resources,
             pending: (HubMotion { z: ring.radius, ..Default::default() }, 0.0),
+            pending_wheel: (0.0, 0.0),
             derivatives: [None; 4],
             start_time: 0.0,
             tire: None,
             warned_deep: false,
+        }
+    }
+
+    /// wheel.torque and wheel.brake: the tire's once it exists.
+    fn wheel_torques(&self) -> (f64, f64) {
+        match &self.tire {
+            Some(t) => (t.wheel().torque, t.wheel().brake),
+            None => self.pending_wheel,
         }
     }
 
@@ -175,6 +191,7 @@ impl RoadTireModel {
         let (hub, omega) = self.pending;
         tire.set_hub(hub).map_err(|e| e.to_string())?;
         tire.set_omega(omega).map_err(|e| e.to_string())?;
+        tire.set_wheel_torques(self.pending_wheel.0, self.pending_wheel.1).map_err(|e| e.to_string())?;
         tire.set_time(self.start_time);
         if self.init_equilibrium {
             tire.settle().map_err(|e| format!("init.equilibrium = true: {e}"))?;
@@ -192,8 +209,10 @@ impl RoadTireModel {
             road_file: self.road_file.clone(),
             road: Arc::clone(&self.road),
             pending: self.pending,
+            pending_wheel: self.pending_wheel,
             derivatives: self.derivatives,
             hub: self.tire.as_ref().map(|t| (*t.hub(), t.omega())),
+            wheel: self.tire.as_ref().map(|t| (t.wheel().torque, t.wheel().brake)),
         }
     }
 
@@ -220,6 +239,7 @@ impl RoadTireModel {
             Binding::TreadShearDamping => c.shear.damping = value,
             Binding::TreadMu => c.shear.mu = value,
             Binding::TreadMuSlide => c.shear.mu_slide = value,
+            Binding::WheelInertia => c.wheel.inertia = value,
             _ => return Err("not a contact parameter".into()),
         }
         c.validate().map_err(|e| format!("{e}; the value was not set"))?;
@@ -245,6 +265,8 @@ impl RoadTireModel {
             Binding::ContactSliding => patch.sliding,
             Binding::SlipKappa => patch.slip,
             Binding::WheelRe => self.ring.radius,
+            Binding::WheelOmega => patch.spin,
+            Binding::WheelAngle => tire.wheel().angle,
             _ => f64::NAN,
         }
     }
@@ -353,6 +375,9 @@ impl FmuModel for RoadTireModel {
                 Binding::TreadShearDamping => self.contact.shear.damping,
                 Binding::TreadMu => self.contact.shear.mu,
                 Binding::TreadMuSlide => self.contact.shear.mu_slide,
+                Binding::WheelInertia => self.contact.wheel.inertia,
+                Binding::WheelTorque => self.wheel_torques().0,
+                Binding::WheelBrake => self.wheel_torques().1,
                 Binding::Omega => omega,
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
@@ -375,6 +400,7 @@ impl FmuModel for RoadTireModel {
                 PropagatorKind::FullDamping => PROPAGATOR_EXACT,
             }),
             Binding::ContactPoints => Some(self.contact.points as i32),
+            Binding::WheelSpin => Some(if self.contact.wheel.free { SPIN_FREE } else { SPIN_PRESCRIBED }),
             _ => None,
         }
     }
@@ -394,6 +420,8 @@ impl FmuModel for RoadTireModel {
     fn set_real(&mut self, var: &RoadVariable, value: f64) -> Result<(), String> {
         match var.binding {
             Binding::Omega => match self.tire.as_mut() {
+                // A free spin is a state: omega was its start value.
+                Some(_) if self.contact.wheel.free => Ok(()),
                 Some(t) => t.set_omega(value).map_err(|e| e.to_string()),
                 None => {
                     self.pending.1 = value;
@@ -416,7 +444,27 @@ impl FmuModel for RoadTireModel {
             | Binding::TreadShearStiffness
             | Binding::TreadShearDamping
             | Binding::TreadMu
-            | Binding::TreadMuSlide) => self.set_contact(b, value),
+            | Binding::TreadMuSlide
+            | Binding::WheelInertia) => self.set_contact(b, value),
+            b @ (Binding::WheelTorque | Binding::WheelBrake) => {
+                let (mut torque, mut brake) = self.wheel_torques();
+                if b == Binding::WheelTorque {
+                    torque = value
+                } else {
+                    brake = value
+                }
+                match self.tire.as_mut() {
+                    Some(t) => t.set_wheel_torques(torque, brake).map_err(|e| e.to_string()),
+                    None if brake >= 0.0 => {
+                        self.pending_wheel = (torque, brake);
+                        Ok(())
+                    }
+                    None => Err(format!(
+                        "input wheel.brake = {brake} is out of range: it must be finite and >= 0 (a friction torque \
+                         capacity)"
+                    )),
+                }
+            }
             b => {
                 let mut hub = self.hub().0;
                 let Some(field) = hub_field(&mut hub, b) else { return Err(format!("{} cannot be set", var.name)) };
@@ -441,6 +489,11 @@ impl FmuModel for RoadTireModel {
                 Ok(())
             }
             Binding::ContactPoints => self.set_contact(Binding::ContactPoints, value as f64),
+            Binding::WheelSpin => {
+                // The kit keeps the value within the table's 1..=2.
+                self.contact.wheel.free = value == SPIN_FREE;
+                Ok(())
+            }
             _ => Err(var.not_of_type("Integer")),
         }
     }
@@ -478,10 +531,11 @@ impl FmuModel for RoadTireModel {
         Ok(())
     }
 
-    /// The inputs (hub.* and omega) refuse only values that are not finite, which the kit
-    /// refuses before: a set of inputs needs no saved copy (no allocation on the step path).
+    /// The inputs (hub.*, omega and wheel.torque) refuse only values that are not finite, which the
+    /// kit refuses before: a set of inputs needs no saved copy (no allocation on the step path).
+    /// wheel.brake refuses negative values too.
     fn may_refuse(var: &RoadVariable) -> bool {
-        var.causality != fmu_kit::Causality::Input
+        var.causality != fmu_kit::Causality::Input || var.binding == Binding::WheelBrake
     }
 
     fn save_settable(&self) -> Settable {
@@ -492,10 +546,14 @@ impl FmuModel for RoadTireModel {
         (self.ring, self.propagator, self.gravity, self.init_equilibrium, self.contact) =
             (s.ring, s.propagator, s.gravity, s.init_equilibrium, s.contact);
         (self.road_file, self.road, self.pending, self.derivatives) = (s.road_file, s.road, s.pending, s.derivatives);
+        self.pending_wheel = s.pending_wheel;
         if let (Some(tire), Some((hub, omega))) = (self.tire.as_mut(), s.hub) {
             // Both were accepted by this tire before.
             let _ = tire.set_hub(hub);
             let _ = tire.set_omega(omega);
+        }
+        if let (Some(tire), Some((torque, brake))) = (self.tire.as_mut(), s.wheel) {
+            let _ = tire.set_wheel_torques(torque, brake);
         }
     }
 
@@ -530,6 +588,8 @@ pub struct Payload {
     contact: ContactParameters,
     road_file: String,
     pending: (HubMotion, f64),
+    #[serde(default)]
+    pending_wheel: (f64, f64),
     start_time: f64,
     warned_deep: bool,
     tire: Option<SavedTire>,
@@ -552,6 +612,7 @@ impl Payload {
             contact: m.contact,
             road_file: m.road_file.clone(),
             pending: m.pending,
+            pending_wheel: m.pending_wheel,
             start_time: m.start_time,
             warned_deep: m.warned_deep,
             tire,
@@ -568,6 +629,9 @@ impl Payload {
         }
         let finite = self.pending.0.named().iter().all(|(_, v)| v.is_finite())
             && self.pending.1.is_finite()
+            && self.pending_wheel.0.is_finite()
+            && self.pending_wheel.1.is_finite()
+            && self.pending_wheel.1 >= 0.0
             && self.start_time.is_finite();
         if !finite {
             return Err("serialized state holds a non-finite value".into());
@@ -582,6 +646,7 @@ impl Payload {
             road_file: self.road_file,
             resources: current.resources.clone(),
             pending: self.pending,
+            pending_wheel: self.pending_wheel,
             derivatives: [None; 4],
             start_time: self.start_time,
             tire: None,

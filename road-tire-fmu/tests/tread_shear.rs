@@ -93,3 +93,64 @@ fn the_slip_is_zero_at_standstill() {
     roll(&fmu, 0, 5);
     assert_eq!(fmu.get_real("slip.kappa"), 0.0);
 }
+
+/// An instance rolling free at 10 m/s (spin free from omega = v / r), the shear on.
+fn free_wheel() -> RoadFmu {
+    let fmu = RoadFmu::instantiate("wheel", ref_tire_road::guid(), None, true).expect("instantiate");
+    assert_eq!(fmu.set_boolean("tread.shear", true), OK);
+    assert_eq!(fmu.set_integer("wheel.spin", 2), OK, "{}", last_message());
+    assert_eq!(fmu.set_reals(&["hub.z", "hub.vx", "omega"], &[HUB_Z, 10.0, 10.0 / R]), OK);
+    fmu.initialize();
+    fmu
+}
+
+#[test]
+fn a_free_wheel_is_braked_by_its_brake_and_ignores_omega() {
+    let fmu = free_wheel();
+    roll(&fmu, 0, 50);
+    let rolling = fmu.get_real("wheel.omega");
+    assert!((rolling * R / 10.0 - 1.0).abs() < 1e-3, "{rolling}");
+    // omega is not used after the start.
+    assert_eq!(fmu.set_real("omega", 0.0), OK);
+    assert_eq!(fmu.set_real("wheel.brake", 300.0), OK, "{}", last_message());
+    roll(&fmu, 50, 300);
+    // Braked: the road pushes back and carries the brake's torque at r (to 2 %).
+    let fx = fmu.get_real("contact.Fx");
+    assert!((fx * R + 300.0).abs() < 0.02 * 300.0, "{fx}");
+    assert!(fmu.get_real("slip.kappa") < 0.0 && fmu.get_real("wheel.omega") > 0.9 * rolling);
+    assert!(fmu.get_real("wheel.angle") > 0.3 * 10.0 / R);
+    // An FMU state carries the wheel: saved, continued, restored and continued again alike.
+    let state = fmu.get_state();
+    let bytes = fmu.serialize(state);
+    roll(&fmu, 350, 20);
+    let first = output_bits(&fmu);
+    let restored = fmu.deserialize(&bytes).expect("deserialize");
+    assert_eq!(fmu.set_state(restored), OK, "{}", last_message());
+    roll(&fmu, 350, 20);
+    assert_eq!(output_bits(&fmu), first);
+    assert_eq!(fmu.free_state(state), OK);
+    assert_eq!(fmu.free_state(restored), OK);
+}
+
+#[test]
+fn a_negative_brake_and_a_bad_inertia_are_refused_naming_them() {
+    for initialized in [false, true] {
+        let fmu = if initialized {
+            free_wheel()
+        } else {
+            let fmu = RoadFmu::instantiate("wheel", ref_tire_road::guid(), None, true).unwrap();
+            assert_eq!(fmu.setup(0.0), OK);
+            assert_eq!(fmu.enter_init(), OK);
+            fmu
+        };
+        assert_eq!(fmu.set_real("wheel.brake", 100.0), OK);
+        assert_eq!(fmu.set_real("wheel.brake", -1.0), ERROR);
+        let message = last_message();
+        assert!(message.contains("wheel.brake = -1 is out of range: it must be finite and >= 0"), "{message}");
+        assert_eq!(fmu.get_real("wheel.brake"), 100.0);
+    }
+    let fmu = RoadFmu::instantiate("wheel", ref_tire_road::guid(), None, true).unwrap();
+    assert_eq!(fmu.set_real("wheel.inertia", 0.0), ERROR);
+    let message = last_message();
+    assert!(message.contains("wheel.inertia = 0 is out of range: it must be finite and > 0"), "{message}");
+}

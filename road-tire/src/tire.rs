@@ -29,7 +29,7 @@ impl Influence {
 
 /// What the contact patch needs of the ring: it is a load on the ring like any other. The
 /// ring's tire implements this through its own API (see `ring_api`).
-pub trait PatchRing {
+pub trait PatchRing: Clone {
     /// Mean ring radius [m].
     fn radius(&self) -> f64;
     /// Wheel spin [rad/s] and hub acceleration [m/s^2] (ISO, without gravity), held over the
@@ -98,6 +98,9 @@ pub struct PatchOutputs {
     /// The longitudinal slip at the end of the step (ISO 8855, [`slip`]).
     #[serde(default)]
     pub slip: f64,
+    /// The wheel's spin at the end of the step [rad/s] (the prescribed one, or the free state).
+    #[serde(default)]
+    pub spin: f64,
 }
 
 /// Below this hub speed [m/s] the slip is 0: it is a ratio to the speed, the shear a state that
@@ -492,6 +495,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         self.outputs.unconverged_solves = unconverged;
         self.hub = start.advanced(step);
         self.outputs.slip = slip(self.hub.vx, self.omega, self.ring.radius());
+        self.outputs.spin = self.omega;
         self.time += step;
         Ok(())
     }
@@ -574,7 +578,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if saved.active.len() != self.params.points {
             return Err(RoadTireError::InvalidPatch("the number of contact points differs"));
         }
-        if ![o.fx, o.fz, o.x, o.length, o.penetration, o.sliding, o.slip].iter().all(|v| v.is_finite()) {
+        if ![o.fx, o.fz, o.x, o.length, o.penetration, o.sliding, o.slip, o.spin].iter().all(|v| v.is_finite()) {
             return Err(RoadTireError::InvalidPatch("a value is not finite"));
         }
         let k = self.params.points;
@@ -644,14 +648,24 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         };
         let (stiffness, damping) = (self.params.tread_stiffness, self.params.tread_damping);
         if self.influence_key != Some(key) {
-            self.ring.influence(h, &self.angles, &mut self.influence);
+            // In free spin the influence is that of the kept spin, which a restored state builds
+            // too: on a copy of the ring at that spin (the ring's own basis untouched).
+            let mut probe = None;
+            if self.params.wheel.free && key_omega.to_bits() != omega.to_bits() {
+                let mut copy = self.ring.clone();
+                copy.set_motion(key_omega, hub.ax, hub.az).map_err(RoadTireError::Ring)?;
+                probe = Some(copy);
+            }
+            let ring = probe.as_mut().unwrap_or(&mut self.ring);
+            ring.influence(h, &self.angles, &mut self.influence);
             self.influence_key = Some(key);
             let (inf, b) = (&self.influence, &mut self.buffers);
             for i in 0..k {
                 for j in 0..k {
                     let (e, column_major) = (i * k + j, j * k + i);
-                    let tread =
-                        |w: &[f64], dw: &[f64]| stiffness * w[e] + damping * (dw[e] - omega * derivative(w, i, k, j));
+                    let tread = |w: &[f64], dw: &[f64]| {
+                        stiffness * w[e] + damping * (dw[e] - key_omega * derivative(w, i, k, j))
+                    };
                     b.tread_radial_rows[e] = tread(&inf.w_radial, &inf.dw_radial);
                     b.tread_tangential_rows[e] = tread(&inf.w_tangential, &inf.dw_tangential);
                     b.tread_radial[column_major] = b.tread_radial_rows[e];
@@ -667,7 +681,8 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
                 let sb = &mut b.shear;
                 sb.v_radial.resize(k * k, 0.0);
                 sb.v_tangential.resize(k * k, 0.0);
-                self.ring.tangential_influence(h, &self.angles, &mut sb.v_radial, &mut sb.v_tangential);
+                let ring = probe.as_mut().unwrap_or(&mut self.ring);
+                ring.tangential_influence(h, &self.angles, &mut sb.v_radial, &mut sb.v_tangential);
             }
         } else if from.is_some() && self.buffers.shear.v_radial.len() != k * k {
             let sb = &mut self.buffers.shear;
