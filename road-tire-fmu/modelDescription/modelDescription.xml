@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{f41aca44-af5c-553d-8e1f-a09484694c67}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{968cdf71-685c-5a4f-bc5b-34d481f82071}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -11,6 +11,9 @@
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
@@ -140,7 +143,7 @@
     <ScalarVariable name="hub.az" valueReference="27" description="Wheel-centre acceleration, z up, without gravity" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="28" description="Wheel spin, positive = rolling forward" causality="input" variability="continuous">
+    <ScalarVariable name="omega" valueReference="28" description="Wheel spin, positive = rolling forward; with wheel.spin = 2 only the start of the free spin (not used after)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle.Fx" valueReference="29" description="Force of the tire on the hub, x forward (ISO 8855)" causality="output" variability="continuous" initial="calculated">
@@ -386,6 +389,48 @@
     <ScalarVariable name="ring.w[72]" valueReference="109" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="tread.shear" valueReference="110" description="Tread shear with Coulomb friction (docs/road.md, &quot;Tread shear&quot;): false = the frictionless tread (the default, which keeps existing models as they were); true, the recommended setting, transmits braking, driving and rolling-resistance forces with the spin prescribed by omega" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.kx" valueReference="111" description="Tread shear stiffness per metre of circumference per metre of shear deflection; the default gives a slip stiffness C_Fkappa of about 21 Fz at 4 kN (MF sets of passenger tires: 20-22)" causality="parameter" variability="fixed">
+      <Real unit="N/m2" start="4800000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.cx" valueReference="112" description="Tread shear damping per metre of circumference" causality="parameter" variability="fixed">
+      <Real unit="N.s/m2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.mu" valueReference="113" description="Adhesion (static) friction coefficient of the tread on the road (1 = dry asphalt); 0 = frictionless" causality="parameter" variability="fixed">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tread.mu_slide" valueReference="114" description="Sliding (kinetic) friction coefficient, at most tread.mu" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.sliding" valueReference="115" description="Share of the loaded length that slides (0 without shear)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="slip.kappa" valueReference="116" description="Longitudinal slip (omega wheel.re - hub.vx) / |hub.vx| at the end of the last step (ISO 8855: negative braking); 0 below 0.1 m/s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.re" valueReference="117" description="Rolling radius: hub.vx / omega at which the tread rolls without slip (the ring&apos;s radius)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.spin" valueReference="118" description="1 = spin prescribed by omega (the default, which keeps existing models as they were); 2 = free: the rim&apos;s spin is a state driven by wheel.torque and held back by wheel.brake and the tread (needs tread.shear), started at omega, which is not used after the start (recommended with tread.shear)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.inertia" valueReference="119" description="Free spin: rim, hub and brake disc about the axle, without the ring (which the model carries)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque" valueReference="120" description="Free spin: drive torque on the rim about +y (positive drives forward)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.brake" valueReference="121" description="Free spin: the brake&apos;s friction torque capacity (&gt;= 0): it opposes the spin and holds the rim at rest up to this torque" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.omega" valueReference="122" description="The rim&apos;s spin at the end of the last step (omega when prescribed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.angle" valueReference="123" description="Free spin: the rim&apos;s angle from the start, positive rolling forward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -470,6 +515,11 @@
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30"/>
@@ -553,6 +603,11 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
