@@ -1,4 +1,5 @@
-//! A copy of the importer's logger callback, with loggingOn and the log categories.
+//! A copy of the importer's logger callback, with loggingOn and the log categories (which switch
+//! the events; warnings and errors always go through).
 
 use fmi_sys::fmi2::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error,
@@ -69,10 +70,13 @@ impl Logger {
         Ok(())
     }
 
-    /// Errors are always reported; warnings and events only with loggingOn and their category on.
+    /// Errors and warnings (every status but OK) always reach the importer, whatever loggingOn and
+    /// the categories say: importers show them by default (fmpy prints every message it is given),
+    /// and a warning the user never sees is a wrong result without a sign. Events (OK) only with
+    /// loggingOn and their category on.
     pub fn log(&self, status: fmi2Status, message: &str) {
         let category = category_of(status);
-        let wanted = category == 2 || (self.logging_on && self.enabled[category]);
+        let wanted = category != 0 || (self.logging_on && self.enabled[category]);
         let Some(callback) = self.callback else { return };
         if !wanted {
             return;
@@ -92,5 +96,47 @@ impl Logger {
                 message_text.as_ptr(),
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::log_capture::{callbacks, take_messages};
+    use fmi_sys::fmi2::fmi2Status_fmi2OK;
+
+    const CATEGORIES: Categories = [("logEvents", "e"), ("logStatusWarning", "w"), ("logStatusError", "x")];
+
+    fn logger(logging_on: bool) -> Logger {
+        let c = callbacks();
+        Logger::new(c.logger, c.componentEnvironment, "test", logging_on, CATEGORIES)
+    }
+
+    fn logged(logger: &Logger) -> Vec<String> {
+        take_messages();
+        for (status, text) in [
+            (fmi2Status_fmi2OK, "event"),
+            (fmi2Status_fmi2Warning, "warning"),
+            (fmi2Status_fmi2Discard, "discard"),
+            (fmi2Status_fmi2Error, "error"),
+        ] {
+            logger.log(status, text);
+        }
+        take_messages().into_iter().map(|(_, m)| m).collect()
+    }
+
+    #[test]
+    fn warnings_and_errors_reach_the_importer_whatever_logging_on_says() {
+        assert_eq!(logged(&logger(false)), ["warning", "discard", "error"], "loggingOn = false");
+        assert_eq!(logged(&logger(true)), ["event", "warning", "discard", "error"], "loggingOn = true");
+        let mut errors_only = logger(true);
+        errors_only.set_debug_logging(true, &["logStatusError".to_owned()]).unwrap();
+        assert_eq!(logged(&errors_only), ["warning", "discard", "error"], "only logStatusError listed");
+        let mut events_off = logger(true);
+        events_off.set_debug_logging(false, &["logEvents".to_owned(), "logStatusWarning".to_owned()]).unwrap();
+        assert_eq!(logged(&events_off), ["warning", "discard", "error"], "events and warnings switched off");
+        let mut all_off = logger(true);
+        all_off.set_debug_logging(false, &[]).unwrap();
+        assert_eq!(logged(&all_off), ["warning", "discard", "error"], "loggingOn switched off");
     }
 }
