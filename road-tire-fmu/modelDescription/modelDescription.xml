@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{2f1c1cf5-1289-5148-9cdc-5f19bc688e8d}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{21465312-29ef-5123-834a-aae5d39e6ae4}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -51,7 +51,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Lifecycle: instantiation, road file, initialization, reset"/>
-    <Category name="logStatusWarning" description="Warnings, such as a hub driven far into the road"/>
+    <Category name="logStatusWarning" description="Warnings, such as a hub driven far into the road or a supercritical speed"/>
     <Category name="logStatusError" description="Errors: refused calls, bad input, bad road files, corrupted states"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
@@ -383,6 +383,9 @@
     <ScalarVariable name="ring.w[72]" valueReference="108" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="omega_critical" valueReference="109" description="Critical speed of Eq. 39; above it the damped response grows (the FMU warns once)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -550,6 +553,7 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

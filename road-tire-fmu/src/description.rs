@@ -49,6 +49,8 @@ pub enum Binding {
     ContactLength,
     ContactPenetration,
     RoadZ,
+    /// The critical speed of Eq. 39.
+    OmegaCritical,
     /// ring.w[k + 1], at 2 pi k / 72 from the downward vertical.
     RingW(usize),
 }
@@ -78,7 +80,7 @@ pub const UNITS: &[Unit] = &[
 /// Log categories of the FMU: name and description.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
     ("logEvents", "Lifecycle: instantiation, road file, initialization, reset"),
-    ("logStatusWarning", "Warnings, such as a hub driven far into the road"),
+    ("logStatusWarning", "Warnings, such as a hub driven far into the road or a supercritical speed"),
     ("logStatusError", "Errors: refused calls, bad input, bad road files, corrupted states"),
 ];
 
@@ -176,5 +178,7 @@ pub fn variables() -> Vec<RoadVariable> {
         let text = format!("Radial ring displacement at {} deg from the downward vertical", k * 360 / PROFILE_POINTS);
         t.push(format!("ring.w[{}]", k + 1), Output, output("m"), B::RingW(k), text);
     }
+    let text = "Critical speed of Eq. 39; above it the damped response grows (the FMU warns once)";
+    t.push("omega_critical", CalculatedParameter, output("rad/s"), B::OmegaCritical, text);
     t.build()
 }

@@ -64,6 +64,7 @@ pub struct RoadTireModel {
     start_time: f64,
     tire: Option<Tire>,
     warned_deep: bool,
+    warned_supercritical: bool,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -130,6 +131,7 @@ impl RoadTireModel {
             start_time: 0.0,
             tire: None,
             warned_deep: false,
+            warned_supercritical: false,
         }
     }
 
@@ -242,6 +244,40 @@ impl RoadTireModel {
         }
     }
 
+    /// The critical speed of Eq. 39 of the ring's parameters [rad/s]; infinite where no mode has one.
+    fn omega_critical(&self) -> f64 {
+        ref_ring::modal::critical_speed(&self.ring).unwrap_or(f64::INFINITY)
+    }
+
+    /// Warns once when the spin exceeds the ring's critical speed (Eq. 39), as ref_tire does; the
+    /// step is taken all the same.
+    #[inline]
+    fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        let Some(tire) = &self.tire else { return OK };
+        match tire.ring().ring().critical_speed() {
+            Some(critical) if !self.warned_supercritical && tire.omega().abs() > critical => {
+                self.warn_supercritical(log, tire.omega(), critical)
+            }
+            _ => OK,
+        }
+    }
+
+    #[cold]
+    fn warn_supercritical(&mut self, log: &Logger, omega: f64, critical: f64) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_supercritical = true;
+        let damped = match self.ring.damping {
+            ref_ring::Damping::ModalRatio(z) => z > 0.0,
+            ref_ring::Damping::Distributed { radial, tangential } => radial + tangential > 0.0,
+        };
+        let consequence = if damped {
+            "with damping the n = 1 response grows exponentially (Sec. 6.2); the forces are not physical"
+        } else {
+            "the undamped ring stays bounded, but any damping would make it grow"
+        };
+        log.log(WARNING, &format!("omega = {omega} rad/s exceeds omega_critical = {critical} rad/s: {consequence}"));
+        WARNING
+    }
+
     #[cold]
     fn warn_deep(&mut self, log: &Logger, patch: &PatchOutputs) -> fmi_sys::fmi2::fmi2Status {
         self.warned_deep = true;
@@ -285,7 +321,7 @@ impl FmuModel for RoadTireModel {
         let road = if self.road_file.is_empty() { "a flat road".to_owned() } else { format!("\"{}\"", self.road_file) };
         let how = if self.init_equilibrium { "settled" } else { "at rest" };
         log.log(OK, &format!("initialized on {road}, the ring {how}"));
-        Ok(OK)
+        Ok(self.warn_if_supercritical(log))
     }
 
     fn do_step(&mut self, communication_point: f64, step: f64, log: &Logger) -> CallResult {
@@ -306,10 +342,11 @@ impl FmuModel for RoadTireModel {
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
         let patch = *tire.outputs();
+        let supercritical = self.warn_if_supercritical(log);
         if patch.penetration > DEEP_PENETRATION && !self.warned_deep {
             return Ok(self.warn_deep(log, &patch));
         }
-        Ok(OK)
+        Ok(supercritical)
     }
 
     fn time(&self) -> f64 {
@@ -343,6 +380,11 @@ impl FmuModel for RoadTireModel {
                 Binding::ContactArc => self.contact.arc,
                 Binding::ContactSubstep => self.contact.substep,
                 Binding::Omega => omega,
+                // Infinite where no mode has a critical speed: the one value not refused as such.
+                Binding::OmegaCritical => {
+                    *value = self.omega_critical();
+                    continue;
+                }
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
                     (None, Some(tire)) if var.causality == fmu_kit::Causality::Output => self.output(tire, b),
@@ -512,6 +554,8 @@ pub struct Payload {
     pending: (HubMotion, f64),
     start_time: f64,
     warned_deep: bool,
+    #[serde(default)]
+    warned_supercritical: bool,
     tire: Option<SavedTire>,
 }
 
@@ -534,6 +578,7 @@ impl Payload {
             pending: m.pending,
             start_time: m.start_time,
             warned_deep: m.warned_deep,
+            warned_supercritical: m.warned_supercritical,
             tire,
         }
     }
@@ -566,6 +611,7 @@ impl Payload {
             start_time: self.start_time,
             tire: None,
             warned_deep: self.warned_deep,
+            warned_supercritical: self.warned_supercritical,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;

@@ -47,6 +47,15 @@ def test_supercritical_ref_tire_warns_without_debug_logging(fmu_path, tmp_path):
     assert "omega = 600 rad/s exceeds omega_critical = 504.7" in found[0], found
 
 
+def test_supercritical_road_tire_warns_without_debug_logging(tmp_path):
+    # The hub at rest under 15 mm of deflection on a flat road, spinning above Eq. 39.
+    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "omega", "600", "--stop-time", "0.01",
+                        tmp_path=tmp_path)
+    found = warnings(out)
+    assert len(found) == 1, out
+    assert "omega = 600 rad/s exceeds omega_critical = 504.7" in found[0], found
+
+
 def test_a_quiet_run_prints_nothing(fmu_path, tmp_path):
     # The events (instantiated, initialized) stay behind loggingOn.
     out = fmpy_simulate(fmu_path, "--stop-time", "0.01", tmp_path=tmp_path)
