@@ -442,3 +442,33 @@ fn reset_in_every_state_then_a_fresh_initialization_equals_a_new_instance() {
         assert_eq!(fmu.settable_values(), fresh.settable_values());
     }
 }
+
+#[test]
+fn parameter_sets_without_static_stiffness_are_refused_naming_them() {
+    // Each value is in its range; together they leave a mode with k_n(0) = 0 (Eq. 13), and the
+    // ring would drift (n = 1) or turn (n = 0) without bound under the load.
+    let cases: [(&[(&str, f64)], &str); 2] = [
+        (&[("sidewall.kw", 0.0), ("sidewall.kv", 0.0)], "sidewall.kw = 0 and sidewall.kv = 0"),
+        (&[("sidewall.kv", 0.0)], "sidewall.kv = 0: the ring has no static stiffness against turning"),
+    ];
+    for (values, expected) in cases {
+        for equilibrium in [true, false] {
+            let fmu = Fmu::new();
+            for &(name, value) in values {
+                assert_eq!(fmu.set_real(name, value), OK, "{name} = {value} alone is allowed");
+            }
+            assert_eq!(fmu.set_boolean("init.equilibrium", equilibrium), OK);
+            assert_eq!(fmu.setup(0.0), OK);
+            assert_eq!(fmu.enter_init(), OK);
+            assert_eq!(fmu.exit_init(), ERROR, "{values:?}");
+            let message = last_message();
+            assert!(message.contains(expected), "{message}");
+        }
+    }
+    // k_w = 0 alone leaves every mode stiff (k_1 = k_v): accepted and stepped (below its critical
+    // speed of 173 rad/s).
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_reals(&["sidewall.kw", "omega"], &[0.0, 100.0]), OK);
+    fmu.initialize();
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK, "{}", last_message());
+}

@@ -11,8 +11,28 @@
 //! The parameter file formats are documented in `docs/parameter-files.md`, the road files in
 //! `docs/roads.md`.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+/// println! that ends the program quietly when stdout is a closed pipe (`ref-tire ... | head -1`):
+/// the reader wanted no more, which is not an error; any other write error is reported.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        if let Err(e) = writeln!(std::io::stdout(), $($arg)*) {
+            stdout_failed(e)
+        }
+    };
+}
+
+#[cold]
+fn stdout_failed(e: std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    eprintln!("ref-tire: error: writing to stdout: {e}");
+    std::process::exit(1)
+}
 
 use clap::{Parser, Subcommand};
 use ref_ring::frame::paper_omega;
@@ -176,7 +196,7 @@ fn run_identify(
         PathBuf::from(format!("{stem}-identified.json"))
     });
     identified.write(&out).map_err(|e| format!("cannot write the parameter file: {e}"))?;
-    println!("wrote {}", out.display());
+    out!("wrote {}", out.display());
     Ok(())
 }
 
@@ -214,28 +234,22 @@ fn is_fixed(fixed: &FixedStiffnesses, p: Parameter) -> bool {
 }
 
 fn print_identification(measured_path: &Path, base: &ParameterFile, fixed: &FixedStiffnesses, fit: &Identification) {
-    println!(
+    out!(
         "Identification (Eq. 9) from {} modes of {}; the other parameters from \"{}\"",
         fit.residuals.len(),
         measured_path.display(),
         base.name
     );
-    println!();
-    println!("{:>4}  {:>14}  {:>12}  {:>10}", "n", "measured [Hz]", "fitted [Hz]", "error [%]");
+    out!();
+    out!("{:>4}  {:>14}  {:>12}  {:>10}", "n", "measured [Hz]", "fitted [Hz]", "error [%]");
     for r in &fit.residuals {
-        println!(
-            "{:>4}  {:>14.3}  {:>12.3}  {:>10}",
-            r.mode,
-            r.measured_hz,
-            r.fitted_hz,
-            percent(100.0 * r.relative, 4)
-        );
+        out!("{:>4}  {:>14.3}  {:>12.3}  {:>10}", r.mode, r.measured_hz, r.fitted_hz, percent(100.0 * r.relative, 4));
     }
     let free = stiffnesses(&fit.parameters).iter().filter(|(p, ..)| !is_fixed(fixed, *p)).count();
     if fit.residuals.len() == free {
-        println!("({free} modes for {free} unknowns: an exact fit, the residuals are zero by construction)");
+        out!("({free} modes for {free} unknowns: an exact fit, the residuals are zero by construction)");
     }
-    println!();
+    out!();
     for (parameter, value, unit) in stiffnesses(&fit.parameters) {
         let how = if is_fixed(fixed, parameter) {
             "fixed"
@@ -244,9 +258,9 @@ fn print_identification(measured_path: &Path, base: &ParameterFile, fixed: &Fixe
         } else {
             "fitted"
         };
-        println!("  {:<19} = {:>10} {unit:<5} ({how})", symbol_and_field(parameter), sig(value, 6));
+        out!("  {:<19} = {:>10} {unit:<5} ({how})", symbol_and_field(parameter), sig(value, 6));
     }
-    println!("  condition number of the fit: {:.3}", fit.condition_number);
+    out!("  condition number of the fit: {:.3}", fit.condition_number);
 }
 
 /// Change [%] of each fitted stiffness when one measured frequency is FREQUENCY_ERROR higher:
@@ -296,16 +310,16 @@ fn sensitivity(
 }
 
 fn print_sensitivity(s: &Sensitivity) {
-    println!();
-    println!("Change [%] of each stiffness for a {} % higher frequency of one mode:", 100.0 * FREQUENCY_ERROR);
-    println!("{:>4}  {:>10}  {:>10}  {:>10}", "n", "EI", "k_w", "k_v");
+    out!();
+    out!("Change [%] of each stiffness for a {} % higher frequency of one mode:", 100.0 * FREQUENCY_ERROR);
+    out!("{:>4}  {:>10}  {:>10}  {:>10}", "n", "EI", "k_w", "k_v");
     let cell = |v: Option<f64>| v.map_or_else(|| "fixed".to_owned(), |v| percent(v, 2));
     for (n, row) in s.modes.iter().zip(&s.rows) {
-        println!("{n:>4}  {:>10}  {:>10}  {:>10}", cell(row[0]), cell(row[1]), cell(row[2]));
+        out!("{n:>4}  {:>10}  {:>10}  {:>10}", cell(row[0]), cell(row[1]), cell(row[2]));
     }
     let worst = |j| s.worst(j).map_or_else(|| "fixed".to_owned(), |v| format!("{v:.2}"));
-    println!("{:>4}  {:>10}  {:>10}  {:>10}", "all", worst(0), worst(1), worst(2));
-    println!("(all: {} % in every frequency with the worst signs, to first order)", 100.0 * FREQUENCY_ERROR);
+    out!("{:>4}  {:>10}  {:>10}  {:>10}", "all", worst(0), worst(1), worst(2));
+    out!("(all: {} % in every frequency with the worst signs, to first order)", 100.0 * FREQUENCY_ERROR);
 }
 
 fn identification_warnings(fit: &Identification, sensitivity: &Sensitivity, max_condition: f64) -> Vec<String> {
@@ -399,29 +413,32 @@ fn run_frequencies(path: &Path, omega: f64, max_mode: Option<usize>, json: bool)
             "omega_critical": critical.map(|c| c.0),
             "critical_mode": critical.map(|c| c.1),
         });
-        println!("{}", serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?);
+        out!("{}", serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?);
         return Ok(());
     }
-    println!("{} ({}, {} modes)", file.name, path.display(), p.modes);
-    println!("Eq. 9: standing tire. Pairs at omega = {omega} rad/s (ISO 8855; paper Omega = {paper} rad/s):");
-    println!(
-        "rotating frame omega_n1,2 (Table 3), fixed frame omega_hat_n1,2 = omega_n1 - n Omega, -omega_n2 - n Omega"
-    );
-    println!();
-    println!(
+    out!("{} ({}, {} modes)", file.name, path.display(), p.modes);
+    out!("Eq. 9: standing tire. Pairs at omega = {omega} rad/s (ISO 8855; paper Omega = {paper} rad/s):");
+    out!("rotating frame omega_n1,2 (Table 3), fixed frame omega_hat_n1,2 = omega_n1 - n Omega, -omega_n2 - n Omega");
+    out!();
+    out!(
         "{:>4}  {:>12}  {:>14}  {:>14}  {:>16}  {:>16}",
-        "n", "Eq. 9 [Hz]", "omega_n1", "omega_n2", "omega_hat_n1", "omega_hat_n2"
+        "n",
+        "Eq. 9 [Hz]",
+        "omega_n1",
+        "omega_n2",
+        "omega_hat_n1",
+        "omega_hat_n2"
     );
-    println!("{:>4}  {:>12}  {:>14}  {:>14}  {:>16}  {:>16}", "", "", "[rad/s]", "[rad/s]", "[rad/s]", "[rad/s]");
+    out!("{:>4}  {:>12}  {:>14}  {:>14}  {:>16}  {:>16}", "", "", "[rad/s]", "[rad/s]", "[rad/s]", "[rad/s]");
     for (n, f, [w1, w2], [h1, h2]) in &rows {
-        println!("{n:>4}  {f:>12.3}  {w1:>14.3}  {w2:>14.3}  {h1:>16.3}  {h2:>16.3}");
+        out!("{n:>4}  {f:>12.3}  {w1:>14.3}  {w2:>14.3}  {h1:>16.3}  {h2:>16.3}");
     }
-    println!();
+    out!();
     match critical {
         Some((c, n)) => {
-            println!("omega_critical = {c:.3} rad/s (Eq. 39, mode n = {n}); above it the damped response grows")
+            out!("omega_critical = {c:.3} rad/s (Eq. 39, mode n = {n}); above it the damped response grows")
         }
-        None => println!("omega_critical: none (Eq. 39 has no real root for n = 1..{})", p.modes),
+        None => out!("omega_critical: none (Eq. 39 has no real root for n = 1..{})", p.modes),
     }
     Ok(())
 }
@@ -441,7 +458,7 @@ fn run_road(class: &str, length: f64, spacing: f64, seed: u64, out: &Path) -> Re
     }
     let road = iso8608::generate(class, length, spacing, seed).map_err(|e| e.to_string())?;
     road.write_file(out).map_err(|e| e.to_string())?;
-    println!(
+    out!(
         "wrote {}: ISO 8608 class {class} road, G_d(n0) = {:e} m^3, seed {seed}",
         out.display(),
         class.reference_psd()
@@ -449,12 +466,7 @@ fn run_road(class: &str, length: f64, spacing: f64, seed: u64, out: &Path) -> Re
     if let Shape::PolyLine(line) = road.shape() {
         let (x, z) = (line.x(), line.z());
         let rms = (z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64).sqrt();
-        println!(
-            "  {} points from 0 to {} m every {spacing} m, RMS height {:.2} mm",
-            z.len(),
-            x[x.len() - 1],
-            1e3 * rms
-        );
+        out!("  {} points from 0 to {} m every {spacing} m, RMS height {:.2} mm", z.len(), x[x.len() - 1], 1e3 * rms);
     }
     Ok(())
 }

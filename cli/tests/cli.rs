@@ -349,3 +349,19 @@ fn road_errors_name_the_option_and_value() {
     let err = fails(&["road", "--out", path_str(&missing_dir)]);
     assert!(err.contains("cannot write the file"), "{err}");
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    // `ref-tire frequencies FILE | head -1`: the reader is gone before the first line (its end
+    // of the pipe is closed before ref-tire starts, so every write fails with EPIPE).
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let params = params_dir().join("195-70R14-published.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_ref-tire"))
+        .args(["frequencies", path_str(&params)])
+        .stdout(writer)
+        .output()
+        .expect("running ref-tire");
+    assert!(o.status.success(), "{:?}: {}", o.status, stderr(&o));
+    assert_eq!(stderr(&o), "", "nothing on stderr");
+}

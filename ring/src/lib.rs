@@ -26,7 +26,7 @@ pub mod tire;
 
 pub use frame::{AxleLoad, Input, Inputs, StepInputs};
 pub use kernel::{KERNEL_VARIABLE, KernelSelection, KernelVariant, kernel_selection, kernel_variant};
-pub use params::{Damping, MAX_MODES, ParameterError, TireParameters};
+pub use params::{Damping, MAX_MODES, ParameterError, StiffnessError, TireParameters};
 pub use propagator::PropagatorKind;
 pub use spec::{Access, PARAMETERS, Parameter, ParameterSpec, Range};
 pub use tire::{

@@ -83,17 +83,66 @@ pub struct ParameterError {
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} is not allowed: it must be {}", self.parameter.symbol(), self.value, self.allowed)
+        // Named as the FMU variable and the parameter file's field (`ring.r`), not the paper's symbol.
+        write!(
+            f,
+            "parameter {} = {} is not allowed: it must be {}",
+            self.parameter.spec().name,
+            self.value,
+            self.allowed
+        )
     }
 }
 
 impl std::error::Error for ParameterError {}
+
+/// A parameter set whose ring has no static stiffness against the hub in some mode: each value is
+/// allowed alone, the set is not (the ring would drift or turn without bound under any load).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StiffnessError {
+    /// k_1 = k_v + k_w = 0 (Eq. 13 at n = 1): nothing holds the ring's centre to the hub.
+    NoTranslationStiffness,
+    /// k_0 = k_v = 0 (Eq. 13 at n = 0): nothing holds the ring from turning on the rim.
+    NoRotationStiffness,
+}
+
+impl fmt::Display for StiffnessError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StiffnessError::NoTranslationStiffness => write!(
+                f,
+                "sidewall.kw = 0 and sidewall.kv = 0: the ring has no static stiffness against the hub (mode n = 1, \
+                 k_1 = k_v + k_w = 0, Eq. 13), so under any load it drifts without bound; set either above 0"
+            ),
+            StiffnessError::NoRotationStiffness => write!(
+                f,
+                "sidewall.kv = 0: the ring has no static stiffness against turning on the rim (mode n = 0, \
+                 k_0 = k_v = 0, Eq. 13), so any tangential force turns it without bound; set sidewall.kv above 0"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StiffnessError {}
 
 impl TireParameters {
     /// Checks every parameter of [`PARAMETERS`] against its range; the first one out of range is
     /// reported.
     pub fn validate(&self) -> Result<(), ParameterError> {
         PARAMETERS.iter().try_for_each(|spec| spec.check(self))
+    }
+
+    /// Checks that every mode has a static stiffness, k_n(0) > 0 (Eq. 13): the modes n >= 2 always
+    /// have one (EI > 0, p0 >= 0), n = 1 needs k_v + k_w > 0 and n = 0 needs k_v > 0. Each parameter
+    /// passes [`Self::validate`] alone; a model to be stepped needs this too.
+    pub fn check_static_stiffness(&self) -> Result<(), StiffnessError> {
+        if self.tangential_stiffness + self.radial_stiffness <= 0.0 {
+            Err(StiffnessError::NoTranslationStiffness)
+        } else if self.tangential_stiffness <= 0.0 {
+            Err(StiffnessError::NoRotationStiffness)
+        } else {
+            Ok(())
+        }
     }
 
     /// Ring mass per unit length rho A [kg/m].
@@ -121,7 +170,12 @@ mod tests {
         let p = TireParameters { radius: -0.1, ..Default::default() };
         let e = p.validate().unwrap_err();
         assert_eq!(e.parameter, Parameter::Radius);
-        assert_eq!(e.to_string(), "parameter r = -0.1 is not allowed: it must be finite and > 0");
+        assert_eq!(e.to_string(), "parameter ring.r = -0.1 is not allowed: it must be finite and > 0");
+        let p = TireParameters { damping: Damping::ModalRatio(-0.5), ..Default::default() };
+        assert_eq!(
+            p.validate().unwrap_err().to_string(),
+            "parameter damping.zeta = -0.5 is not allowed: it must be in [0, 1)"
+        );
         let p = TireParameters { damping: Damping::ModalRatio(1.0), ..Default::default() };
         assert_eq!(p.validate().unwrap_err().parameter, Parameter::DampingRatio);
         let p = TireParameters { modes: 0, ..Default::default() };
@@ -132,5 +186,30 @@ mod tests {
         assert_eq!(p.validate().unwrap_err().parameter, Parameter::RadialStiffness);
         let p = TireParameters { tangential_stiffness: -1.0, ..Default::default() };
         assert_eq!(p.validate().unwrap_err().parameter, Parameter::TangentialStiffness);
+    }
+
+    #[test]
+    fn static_stiffness_is_that_of_modes_0_and_1() {
+        TireParameters::default().check_static_stiffness().unwrap();
+        let floating = TireParameters { radial_stiffness: 0.0, tangential_stiffness: 0.0, ..Default::default() };
+        assert_eq!(floating.check_static_stiffness(), Err(StiffnessError::NoTranslationStiffness));
+        assert!(
+            floating
+                .check_static_stiffness()
+                .unwrap_err()
+                .to_string()
+                .starts_with("sidewall.kw = 0 and sidewall.kv = 0")
+        );
+        let turning = TireParameters { tangential_stiffness: 0.0, ..Default::default() };
+        assert_eq!(turning.check_static_stiffness(), Err(StiffnessError::NoRotationStiffness));
+        assert!(turning.check_static_stiffness().unwrap_err().to_string().starts_with("sidewall.kv = 0:"));
+        // The same modes by Eq. 13: k_0 = k_v and k_1 = k_v + k_w are zero, every other is not.
+        use crate::modal::modal_stiffness;
+        // Zero to rounding: the cancelled terms are of the order of p0 b / r = 1.4e5 N/m2.
+        assert!(modal_stiffness(&floating, 1, 0.0).abs() < 1e-9);
+        assert!(modal_stiffness(&turning, 0, 0.0).abs() < 1e-9);
+        assert!((2..=floating.modes).all(|n| modal_stiffness(&floating, n, 0.0) > 0.0));
+        // Only k_w = 0 leaves every mode stiff.
+        TireParameters { radial_stiffness: 0.0, ..Default::default() }.check_static_stiffness().unwrap();
     }
 }

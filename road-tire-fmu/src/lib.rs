@@ -65,6 +65,7 @@ pub struct RoadTireModel {
     tire: Option<Tire>,
     warned_deep: bool,
     warned_supercritical: bool,
+    warned_travel: bool,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -132,6 +133,7 @@ impl RoadTireModel {
             tire: None,
             warned_deep: false,
             warned_supercritical: false,
+            warned_travel: false,
         }
     }
 
@@ -169,6 +171,7 @@ impl RoadTireModel {
     /// A tire built from the parameters, at the pending hub and spin, settled if
     /// `init.equilibrium` says so.
     fn build_tire(&self) -> Result<Tire, String> {
+        self.ring.check_static_stiffness().map_err(|e| e.to_string())?;
         let mut ring = RingTire::new(self.ring, self.propagator).map_err(|e| e.to_string())?;
         ring.set_gravity(self.gravity).map_err(|e| e.to_string())?;
         ring.set_time(self.start_time);
@@ -278,6 +281,51 @@ impl RoadTireModel {
         WARNING
     }
 
+    /// Warns once when the hub travels further along the road in one substep than the contact
+    /// points are apart (r times their angular spacing): a road feature shorter than that can be
+    /// passed between two substeps without being felt. The step is taken all the same.
+    #[inline]
+    fn warn_if_travel_exceeds_spacing(
+        &mut self,
+        log: &Logger,
+        start: &HubMotion,
+        step: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        if self.warned_travel {
+            return OK;
+        }
+        let substep = step / self.contact.substeps(step);
+        // |vx| is largest at an end of the step (vx is linear in time over it).
+        let speed = start.vx.abs().max((start.vx + start.ax * step).abs());
+        let (travel, spacing) = (speed * substep, self.ring.radius * self.contact.spacing());
+        if travel <= spacing {
+            return OK;
+        }
+        self.warn_travel(log, speed, substep, travel, spacing)
+    }
+
+    #[cold]
+    fn warn_travel(
+        &mut self,
+        log: &Logger,
+        speed: f64,
+        substep: f64,
+        travel: f64,
+        spacing: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_travel = true;
+        log.log(
+            WARNING,
+            &format!(
+                "the hub travels {travel} m along the road in one substep of {substep} s (at hub.vx = {speed} m/s), more \
+                 than the contact points' spacing of {spacing} m (ring.r times 2 contact.arc / (contact.points - 1)): \
+                 road features shorter than that can be skipped; set contact.h below {} s",
+                spacing / speed
+            ),
+        );
+        WARNING
+    }
+
     #[cold]
     fn warn_deep(&mut self, log: &Logger, patch: &PatchOutputs) -> fmi_sys::fmi2::fmi2Status {
         self.warned_deep = true;
@@ -342,11 +390,13 @@ impl FmuModel for RoadTireModel {
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
         let patch = *tire.outputs();
+        let travel = self.warn_if_travel_exceeds_spacing(log, &hub, step);
         let supercritical = self.warn_if_supercritical(log);
         if patch.penetration > DEEP_PENETRATION && !self.warned_deep {
             return Ok(self.warn_deep(log, &patch));
         }
-        Ok(supercritical)
+        // One status: every warning above has been logged.
+        Ok([travel, supercritical].into_iter().find(|&s| s != OK).unwrap_or(OK))
     }
 
     fn time(&self) -> f64 {
@@ -556,6 +606,8 @@ pub struct Payload {
     warned_deep: bool,
     #[serde(default)]
     warned_supercritical: bool,
+    #[serde(default)]
+    warned_travel: bool,
     tire: Option<SavedTire>,
 }
 
@@ -579,6 +631,7 @@ impl Payload {
             start_time: m.start_time,
             warned_deep: m.warned_deep,
             warned_supercritical: m.warned_supercritical,
+            warned_travel: m.warned_travel,
             tire,
         }
     }
@@ -612,6 +665,7 @@ impl Payload {
             tire: None,
             warned_deep: self.warned_deep,
             warned_supercritical: self.warned_supercritical,
+            warned_travel: self.warned_travel,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;

@@ -303,3 +303,33 @@ fn contact_parameters_out_of_range_are_refused_naming_the_value_and_the_old_valu
     assert_eq!(fmu.set_real("tread.edge_radius", 0.0), OK, "{}", last_message());
     assert_eq!(fmu.get_real("tread.edge_radius"), 0.0);
 }
+
+#[test]
+fn parameter_sets_without_static_stiffness_are_refused_at_initialization_naming_them() {
+    // sidewall.kw = sidewall.kv = 0: each allowed alone; together the ring has no static
+    // stiffness against the hub (k_1 = 0, Eq. 13) and would float away under the road's load.
+    let fmu = RoadFmu::new();
+    assert_eq!(fmu.set_reals(&["sidewall.kw", "sidewall.kv", "hub.z"], &[0.0, 0.0, 0.27]), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), ERROR);
+    assert!(last_message().contains("sidewall.kw = 0 and sidewall.kv = 0"), "{}", last_message());
+    // With init.equilibrium = false as well (no settling to fail first).
+    let fmu = RoadFmu::new();
+    assert_eq!(fmu.set_reals(&["sidewall.kv", "hub.z"], &[0.0, 0.27]), OK);
+    assert_eq!(fmu.set_boolean("init.equilibrium", false), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), ERROR);
+    assert!(last_message().contains("sidewall.kv = 0: the ring has no static stiffness"), "{}", last_message());
+}
+
+#[test]
+fn ring_parameter_errors_name_the_fmu_variables() {
+    let fmu = RoadFmu::new();
+    for (name, value) in [("ring.r", -1.0), ("damping.zeta", 1.0), ("ring.EI", 0.0)] {
+        assert_eq!(fmu.set_real(name, value), ERROR, "{name} = {value}");
+        let message = last_message();
+        assert!(message.contains(&format!("parameter {name} = {value} is not allowed")), "{message}");
+    }
+}

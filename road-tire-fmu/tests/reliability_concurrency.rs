@@ -105,7 +105,10 @@ impl threads::Run for Run {
             assert_eq!(self.fmu.free_state(state), OK);
         }
         let status = self.fmu.do_step(self.t, self.case.h);
-        assert_eq!(status, OK, "step {}: {}", self.steps, last_message());
+        // The cases whose hub travels further in a substep than their points are apart (41 points
+        // at 21 m/s in substeps of 0.5 ms) are warned about once, at the first step.
+        let warned_once = status == WARNING && self.steps == 0 && last_message().contains("the hub travels");
+        assert!(status == OK || warned_once, "step {}: {status}: {}", self.steps, last_message());
         self.t += self.case.h;
         self.steps += 1;
         self.hash = threads::fold(self.hash, output_bits(&self.fmu));

@@ -1,5 +1,6 @@
 //! What the road tire warns about, once each, without refusing anything: a spin above the ring's
-//! critical speed (Eq. 39).
+//! critical speed (Eq. 39), and a hub that travels further in a substep than the contact points
+//! are apart.
 
 mod support;
 
@@ -66,4 +67,43 @@ fn a_spin_raised_above_the_critical_speed_warns_at_the_next_step_once() {
     assert_eq!(fmu.setup(0.0), OK);
     assert_eq!(fmu.enter_init(), OK);
     assert_eq!(fmu.exit_init(), WARNING, "after reset the warning is given again");
+}
+
+/// The contact points' spacing along the road of the default contact: r 2 arc / (points - 1)
+/// = 0.285 m 1.2 / 30 = 11.4 mm.
+fn point_spacing() -> f64 {
+    let c = road_tire::ContactParameters::default();
+    0.285 * 2.0 * c.arc / (c.points - 1) as f64
+}
+
+/// Rolling at `vx` m/s on a flat road with one substep per 1 ms step.
+fn rolling(vx: f64) -> RoadFmu {
+    let fmu = RoadFmu::instantiate("quiet", ref_tire_road::guid(), None, false).expect("instantiate");
+    assert_eq!(fmu.set_reals(&["hub.z", "hub.vx", "omega", "contact.h"], &[0.27, vx, vx / 0.27, 1e-3]), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK, "{}", last_message());
+    take_messages();
+    fmu
+}
+
+#[test]
+fn a_hub_travelling_further_than_the_points_spacing_in_a_substep_warns_once() {
+    assert!((point_spacing() - 0.0114).abs() < 1e-12);
+    // The limit is 11.4 m/s for substeps of 1 ms: 1 % either side.
+    let below = rolling(0.99 * point_spacing() / 1e-3);
+    for k in 0..3 {
+        assert_eq!(below.do_step(k as f64 * 1e-3, 1e-3), OK, "{}", last_message());
+    }
+    let above = rolling(1.01 * point_spacing() / 1e-3);
+    assert_eq!(above.do_step(0.0, 1e-3), WARNING);
+    let text = last_message();
+    assert!(text.contains("the hub travels 0.01151") && text.contains("at hub.vx = 11.51"), "{text}");
+    assert!(text.contains("more than the contact points' spacing of 0.01139999"), "{text}");
+    assert!(text.contains("set contact.h below 0.00099"), "{text}");
+    assert_eq!(above.do_step(1e-3, 1e-3), OK, "once");
+    // An acceleration that takes the speed over the limit by the step's end counts too.
+    let accelerating = rolling(0.99 * point_spacing() / 1e-3);
+    assert_eq!(accelerating.set_real("hub.ax", 500.0), OK);
+    assert_eq!(accelerating.do_step(0.0, 1e-3), WARNING, "11.29 m/s + 500 m/s2 x 1 ms = 11.79 m/s");
 }

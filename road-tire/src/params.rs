@@ -123,6 +123,12 @@ impl ContactParameters {
     pub fn spacing(&self) -> f64 {
         2.0 * self.arc / (self.points - 1) as f64
     }
+
+    /// The count of substeps of a communication step: steps of at most contact.h, a step a
+    /// rounding above a multiple of contact.h taking no extra one.
+    pub fn substeps(&self, step: f64) -> f64 {
+        ((step / self.substep) * (1.0 - 1e-12)).ceil().max(1.0)
+    }
 }
 
 #[cfg(test)]

@@ -324,8 +324,7 @@ impl<R: PatchRing, S: Surface> RoadTire<R, S> {
         if !(step.is_finite() && step > 0.0) {
             return Err(RoadTireError::InvalidStep(step));
         }
-        // The count of substeps: a step a rounding above a multiple of contact.h takes no extra one.
-        let count = ((step / self.params.substep) * (1.0 - 1e-12)).ceil().max(1.0);
+        let count = self.params.substeps(step);
         if count > MAX_SUBSTEPS {
             return Err(RoadTireError::TooManySubsteps { step, substep: self.params.substep });
         }

@@ -121,6 +121,7 @@ impl TireModel {
 
     /// A tire built from the current parameters and inputs, started at rest or at equilibrium.
     fn build_tire(&self) -> Result<RingTire, String> {
+        self.params.check_static_stiffness().map_err(|e| e.to_string())?;
         let mut tire = RingTire::new(self.params, self.propagator).map_err(|e| core_message(&e))?;
         *tire.step_inputs_mut() = *self.step_inputs();
         tire.set_time(self.start_time);

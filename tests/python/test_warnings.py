@@ -56,6 +56,17 @@ def test_supercritical_road_tire_warns_without_debug_logging(tmp_path):
     assert "omega = 600 rad/s exceeds omega_critical = 504.7" in found[0], found
 
 
+def test_a_hub_jumping_a_plank_in_one_substep_warns_without_debug_logging(tmp_path):
+    # 30 m/s with substeps of 1 ms: 30 mm a substep, more than the 11.4 mm between the contact
+    # points, and than the 20 mm plank of roads/plank.rdf.
+    starts = ["road.file", str(ROOT / "roads" / "plank.rdf"), "hub.x", "0.7", "hub.z", "0.266", "hub.vx", "30",
+              "omega", str(30 / 0.266), "contact.h", "1e-3"]
+    out = fmpy_simulate(road_fmu(), "--start-values", *starts, "--stop-time", "0.03", tmp_path=tmp_path)
+    found = warnings(out)
+    assert len(found) == 1, out
+    assert "the hub travels 0.03 m along the road in one substep" in found[0], found
+
+
 def test_a_quiet_run_prints_nothing(fmu_path, tmp_path):
     # The events (instantiated, initialized) stay behind loggingOn.
     out = fmpy_simulate(fmu_path, "--stop-time", "0.01", tmp_path=tmp_path)
