@@ -42,6 +42,32 @@ pub fn guid() -> &'static str {
 /// a warning.
 pub const DEEP_PENETRATION: f64 = 0.1;
 
+/// The disagreement between a set position's change over a step and the velocities that the
+/// FMU allows before it warns, in speed [m/s]: [`hub_jump`] adds the velocities' own change.
+pub const HUB_JUMP_SPEED: f64 = 0.05;
+/// ... and that fraction of the speed.
+pub const HUB_JUMP_FRACTION: f64 = 0.05;
+
+/// Where the hub's set positions disagree with its velocities over the step from `before` (the
+/// hub at the start of the last step, of `step` seconds) to `now` (the hub as set for the next):
+/// the position's change over the step implies a mean velocity (x1 - x0) / h, which any
+/// consistent integration of the velocities puts within (v0, v1) widened by |a0| h. It is
+/// compared with (v0 + v1) / 2, allowing [`HUB_JUMP_SPEED`] + [`HUB_JUMP_FRACTION`] max |v| +
+/// |v1 - v0| + |a0| h. Positions the master does not set are dead-reckoned and always agree.
+/// Returns the position's name, its implied velocity and the mean velocity given.
+pub fn hub_jump(before: &HubMotion, step: f64, now: &HubMotion) -> Option<(&'static str, f64, f64)> {
+    let axes = [
+        ("hub.x", before.x, now.x, before.vx, now.vx, before.ax),
+        ("hub.z", before.z, now.z, before.vz, now.vz, before.az),
+    ];
+    axes.into_iter().find_map(|(name, x0, x1, v0, v1, a0)| {
+        let implied = (x1 - x0) / step;
+        let given = 0.5 * (v0 + v1);
+        let tolerance = HUB_JUMP_SPEED + HUB_JUMP_FRACTION * v0.abs().max(v1.abs()) + (v1 - v0).abs() + a0.abs() * step;
+        ((implied - given).abs() > tolerance).then_some((name, implied, given))
+    })
+}
+
 type Tire = RoadTire<RingPatch, Arc<RoadSurface>>;
 
 /// One instance's road-mode tire: what an FMU state holds.
@@ -66,6 +92,10 @@ pub struct RoadTireModel {
     warned_deep: bool,
     warned_supercritical: bool,
     warned_travel: bool,
+    /// The hub at the start of the last step taken (as set, with its input derivatives) and the
+    /// step's size: what the next step's set positions are checked against.
+    last_step: Option<(HubMotion, f64)>,
+    warned_jump: bool,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -134,6 +164,8 @@ impl RoadTireModel {
             warned_deep: false,
             warned_supercritical: false,
             warned_travel: false,
+            last_step: None,
+            warned_jump: false,
         }
     }
 
@@ -326,6 +358,43 @@ impl RoadTireModel {
         WARNING
     }
 
+    /// Warns once when the positions set for the next step disagree with the velocities
+    /// ([`hub_jump`]): the hub jumps while its velocity says otherwise (a position driven from a
+    /// table with its velocity left at 0). The step is taken all the same.
+    #[inline]
+    fn warn_if_hub_jumps(&mut self, log: &Logger, now: &HubMotion) -> fmi_sys::fmi2::fmi2Status {
+        match self.last_step {
+            Some((before, step)) if !self.warned_jump => match hub_jump(&before, step, now) {
+                Some((name, implied, given)) => self.warn_jump(log, name, implied, given, step),
+                None => OK,
+            },
+            _ => OK,
+        }
+    }
+
+    #[cold]
+    fn warn_jump(
+        &mut self,
+        log: &Logger,
+        name: &str,
+        implied: f64,
+        given: f64,
+        step: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_jump = true;
+        let velocity = if name == "hub.x" { "hub.vx" } else { "hub.vz" };
+        log.log(
+            WARNING,
+            &format!(
+                "{name} was set to move at {implied} m/s over the last step of {step} s, but {velocity} says {given} m/s: \
+                 the hub jumps. The contact feels {velocity} (the tread damper, the hub's path within a step), so \
+                 set the velocities that go with the positions; a position that is not set again is dead-reckoned \
+                 from the velocities (docs/road.md, \"The hub inputs\")"
+            ),
+        );
+        WARNING
+    }
+
     #[cold]
     fn warn_deep(&mut self, log: &Logger, patch: &PatchOutputs) -> fmi_sys::fmi2::fmi2Status {
         self.warned_deep = true;
@@ -390,13 +459,15 @@ impl FmuModel for RoadTireModel {
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
         let patch = *tire.outputs();
+        let jump = self.warn_if_hub_jumps(log, &hub);
+        self.last_step = Some((hub, step));
         let travel = self.warn_if_travel_exceeds_spacing(log, &hub, step);
         let supercritical = self.warn_if_supercritical(log);
         if patch.penetration > DEEP_PENETRATION && !self.warned_deep {
             return Ok(self.warn_deep(log, &patch));
         }
         // One status: every warning above has been logged.
-        Ok([travel, supercritical].into_iter().find(|&s| s != OK).unwrap_or(OK))
+        Ok([jump, travel, supercritical].into_iter().find(|&s| s != OK).unwrap_or(OK))
     }
 
     fn time(&self) -> f64 {
@@ -608,6 +679,10 @@ pub struct Payload {
     warned_supercritical: bool,
     #[serde(default)]
     warned_travel: bool,
+    #[serde(default)]
+    last_step: Option<(HubMotion, f64)>,
+    #[serde(default)]
+    warned_jump: bool,
     tire: Option<SavedTire>,
 }
 
@@ -632,6 +707,8 @@ impl Payload {
             warned_deep: m.warned_deep,
             warned_supercritical: m.warned_supercritical,
             warned_travel: m.warned_travel,
+            last_step: m.last_step,
+            warned_jump: m.warned_jump,
             tire,
         }
     }
@@ -646,6 +723,9 @@ impl Payload {
         }
         let finite = self.pending.0.named().iter().all(|(_, v)| v.is_finite())
             && self.pending.1.is_finite()
+            && self.last_step.is_none_or(|(hub, step)| {
+                hub.named().iter().all(|(_, v)| v.is_finite()) && step > 0.0 && step.is_finite()
+            })
             && self.start_time.is_finite();
         if !finite {
             return Err("serialized state holds a non-finite value".into());
@@ -666,6 +746,8 @@ impl Payload {
             warned_deep: self.warned_deep,
             warned_supercritical: self.warned_supercritical,
             warned_travel: self.warned_travel,
+            last_step: self.last_step,
+            warned_jump: self.warned_jump,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;

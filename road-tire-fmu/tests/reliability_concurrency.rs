@@ -105,10 +105,12 @@ impl threads::Run for Run {
             assert_eq!(self.fmu.free_state(state), OK);
         }
         let status = self.fmu.do_step(self.t, self.case.h);
-        // The cases whose hub travels further in a substep than their points are apart (41 points
-        // at 21 m/s in substeps of 0.5 ms) are warned about once, at the first step.
-        let warned_once = status == WARNING && self.steps == 0 && last_message().contains("the hub travels");
-        assert!(status == OK || warned_once, "step {}: {status}: {}", self.steps, last_message());
+        // Two warnings, each once, at the first steps: a hub that travels further in a substep
+        // than the points are apart (41 points at 21 m/s in substeps of 0.5 ms), and the bobbing
+        // hub.z, which moves faster than its hub.vz says.
+        let expected = |m: &str| m.contains("the hub travels") || m.contains("the hub jumps");
+        let warned = status == WARNING && self.steps < 2 && expected(&last_message());
+        assert!(status == OK || warned, "step {}: {status}: {}", self.steps, last_message());
         self.t += self.case.h;
         self.steps += 1;
         self.hash = threads::fold(self.hash, output_bits(&self.fmu));

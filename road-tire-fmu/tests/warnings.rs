@@ -107,3 +107,58 @@ fn a_hub_travelling_further_than_the_points_spacing_in_a_substep_warns_once() {
     assert_eq!(accelerating.set_real("hub.ax", 500.0), OK);
     assert_eq!(accelerating.do_step(0.0, 1e-3), WARNING, "11.29 m/s + 500 m/s2 x 1 ms = 11.79 m/s");
 }
+
+/// The hub at rest on a flat road, 15 mm deflected, stepped in 1 ms steps with `set` giving the
+/// hub's (x, vx) before each step k; returns each step's status and the messages.
+fn driven(set: impl Fn(usize) -> (f64, f64), steps: usize) -> Vec<(fmu_kit::fmi2::fmi2Status, String)> {
+    let fmu = RoadFmu::instantiate("quiet", ref_tire_road::guid(), None, false).expect("instantiate");
+    assert_eq!(fmu.set_reals(&["hub.z"], &[0.27]), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK, "{}", last_message());
+    take_messages();
+    (0..steps)
+        .map(|k| {
+            let (x, vx) = set(k);
+            assert_eq!(fmu.set_reals(&["hub.x", "hub.vx"], &[x, vx]), OK);
+            let status = fmu.do_step(k as f64 * 1e-3, 1e-3);
+            (status, take_messages().into_iter().map(|(_, m)| m).collect::<Vec<_>>().join("\n"))
+        })
+        .collect()
+}
+
+#[test]
+fn a_hub_jumping_while_its_velocity_says_it_is_still_warns_once() {
+    // hub.x driven from a table at 5 m/s, hub.vx left at 0: 5 mm a step.
+    let runs = driven(|k| (5e-3 * k as f64, 0.0), 6);
+    assert_eq!(runs[0].0, OK, "the first step has nothing to compare with");
+    assert_eq!(runs[1].0, WARNING, "{:?}", runs[1]);
+    assert!(
+        runs[1].1.contains("hub.x was set to move at 5") && runs[1].1.contains("hub.vx says 0 m/s"),
+        "{}",
+        runs[1].1
+    );
+    assert!(runs[2..].iter().all(|(s, _)| *s == OK), "once: {runs:?}");
+}
+
+#[test]
+fn positions_that_agree_with_their_velocities_are_quiet() {
+    // The same table with its velocity: exact, explicit-Euler-like (vx one step late), and a
+    // velocity 4 % off (within HUB_JUMP_FRACTION); and the velocity alone, the position
+    // dead-reckoned, accelerating from 0 to 10 m/s in the 6 steps (hub.x not set again).
+    for (what, lag, scale) in [("exact", 0.0, 1.0), ("late", 1.0, 1.0), ("4 % off", 0.0, 0.96)] {
+        let speed = |k: f64| scale * (2.0 + 0.5 * k);
+        let x = |k: usize| (0..k).map(|j| (2.0 + 0.5 * j as f64 + 0.25) * 1e-3).sum::<f64>();
+        let runs = driven(|k| (x(k), speed(k as f64 - lag)), 6);
+        assert!(runs.iter().all(|(s, _)| *s == OK), "{what}: {runs:?}");
+    }
+    let fmu = RoadFmu::instantiate("quiet", ref_tire_road::guid(), None, false).expect("instantiate");
+    assert_eq!(fmu.set_reals(&["hub.z"], &[0.27]), OK);
+    fmu.initialize();
+    for k in 0..6 {
+        assert_eq!(fmu.set_real("hub.vx", 10.0 * k as f64 / 5.0), OK);
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK, "{}", last_message());
+    }
+    // hub.x read back is dead-reckoned: the sum of vx h over the steps (0 + 2 + ... + 10 m/s).
+    assert!((fmu.get_real("hub.x") - 30.0 * 1e-3).abs() < 1e-15, "{}", fmu.get_real("hub.x"));
+}

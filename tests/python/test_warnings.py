@@ -67,6 +67,21 @@ def test_a_hub_jumping_a_plank_in_one_substep_warns_without_debug_logging(tmp_pa
     assert "the hub travels 0.03 m along the road in one substep" in found[0], found
 
 
+def test_a_hub_driven_from_a_table_against_its_velocity_warns_without_debug_logging(tmp_path):
+    # hub.x from a table at 5 m/s, hub.vx left at 0: the hub jumps 5 mm a step.
+    table = tmp_path / "travel.csv"
+    table.write_text("time,hub.x\n0,0\n0.1,0.5\n")
+    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "--input-file", str(table), "--stop-time",
+                        "0.02", tmp_path=tmp_path)
+    found = warnings(out)
+    assert len(found) == 1, out
+    assert "hub.x was set to move at 5" in found[0] and "hub.vx says 0 m/s: the hub jumps" in found[0], found
+    # The same table with its velocity is quiet.
+    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "hub.vx", "5", "--input-file", str(table),
+                        "--stop-time", "0.02", tmp_path=tmp_path)
+    assert not warnings(out), out
+
+
 def test_a_quiet_run_prints_nothing(fmu_path, tmp_path):
     # The events (instantiated, initialized) stay behind loggingOn.
     out = fmpy_simulate(fmu_path, "--stop-time", "0.01", tmp_path=tmp_path)
