@@ -18,6 +18,11 @@ road-mode tires) each describe their system as a `System` and call its `main`.
 Several components may share one FMU file (two instances of one tire): it is packed once. Files
 of `resources` go into the packed FMU's resources/ folder (a road file for the road-mode tire,
 whose relative road.file it looks up there first).
+
+Packing is reproducible, as fmu-build's FMUs are: an FMU without added resources is copied byte
+for byte; every entry this module writes (the added resources, the repacked FMU's own entries,
+the .ssp's) has the fixed time 1980-01-01 00:00:00 and mode 0644 (`zip_entry`), so that the bytes
+depend on the files' contents only, not on when they were checked out or packed.
 """
 
 from __future__ import annotations
@@ -33,6 +38,17 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from .fmu import ModelDescription
+
+ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # the earliest time a zip entry can carry; fmu-build's too
+
+
+def zip_entry(name: str) -> zipfile.ZipInfo:
+    """An entry with the fixed time and mode: none of the packing clock, the checkout's mtime or umask."""
+    info = zipfile.ZipInfo(name, date_time=ZIP_TIME)
+    info.compress_type = zipfile.ZIP_DEFLATED
+    info.external_attr = 0o100644 << 16
+    info.create_system = 3  # Unix, as fmu-build's entries
+    return info
 
 SSD_NS = (
     'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
@@ -254,9 +270,9 @@ class System:
         ssp.parent.mkdir(parents=True, exist_ok=True)
         tmp = ssp.with_suffix(".ssp.tmp")
         with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-            z.writestr("SystemStructure.ssd", self.ssd())
+            z.writestr(zip_entry("SystemStructure.ssd"), self.ssd())
             for name, data in packed.items():
-                z.writestr(f"resources/{name}", data)
+                z.writestr(zip_entry(f"resources/{name}"), data)
         tmp.replace(ssp)
         osp_dir.mkdir(parents=True, exist_ok=True)
         (osp_dir / "OspSystemStructure.xml").write_text(self.osp())
@@ -276,8 +292,8 @@ class System:
             for item in src.infolist():
                 if item.filename not in added:
                     dst.writestr(item, src.read(item.filename))
-            for f in extra:
-                dst.write(f, f"resources/{f.name}")
+            for f in sorted(extra, key=lambda f: f.name):
+                dst.writestr(zip_entry(f"resources/{f.name}"), f.read_bytes())
         return buf.getvalue()
 
     def main(self, argv, doc: str, root: Path, fmu_dir: Path) -> int:
