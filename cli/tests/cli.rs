@@ -377,3 +377,19 @@ fn road_sample_prints_heights_and_slopes_as_csv() {
     let e = fails(&["road", "sample", "nowhere.crg", "--u", "1"]);
     assert!(e.contains("nowhere.crg: cannot read the file"), "{e}");
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    // `ref-tire frequencies FILE | head -1`: the reader is gone before the first line (its end
+    // of the pipe is closed before ref-tire starts, so every write fails with EPIPE).
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let params = params_dir().join("195-70R14-published.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_ref-tire"))
+        .args(["frequencies", path_str(&params)])
+        .stdout(writer)
+        .output()
+        .expect("running ref-tire");
+    assert!(o.status.success(), "{:?}: {}", o.status, stderr(&o));
+    assert_eq!(stderr(&o), "", "nothing on stderr");
+}

@@ -45,6 +45,32 @@ pub fn guid() -> &'static str {
 /// a warning.
 pub const DEEP_PENETRATION: f64 = 0.1;
 
+/// The disagreement between a set position's change over a step and the velocities that the
+/// FMU allows before it warns, in speed [m/s]: [`hub_jump`] adds the velocities' own change.
+pub const HUB_JUMP_SPEED: f64 = 0.05;
+/// ... and that fraction of the speed.
+pub const HUB_JUMP_FRACTION: f64 = 0.05;
+
+/// Where the hub's set positions disagree with its velocities over the step from `before` (the
+/// hub at the start of the last step, of `step` seconds) to `now` (the hub as set for the next):
+/// the position's change over the step implies a mean velocity (x1 - x0) / h, which any
+/// consistent integration of the velocities puts within (v0, v1) widened by |a0| h. It is
+/// compared with (v0 + v1) / 2, allowing [`HUB_JUMP_SPEED`] + [`HUB_JUMP_FRACTION`] max |v| +
+/// |v1 - v0| + |a0| h. Positions the master does not set are dead-reckoned and always agree.
+/// Returns the position's name, its implied velocity and the mean velocity given.
+pub fn hub_jump(before: &HubMotion, step: f64, now: &HubMotion) -> Option<(&'static str, f64, f64)> {
+    let axes = [
+        ("hub.x", before.x, now.x, before.vx, now.vx, before.ax),
+        ("hub.z", before.z, now.z, before.vz, now.vz, before.az),
+    ];
+    axes.into_iter().find_map(|(name, x0, x1, v0, v1, a0)| {
+        let implied = (x1 - x0) / step;
+        let given = 0.5 * (v0 + v1);
+        let tolerance = HUB_JUMP_SPEED + HUB_JUMP_FRACTION * v0.abs().max(v1.abs()) + (v1 - v0).abs() + a0.abs() * step;
+        ((implied - given).abs() > tolerance).then_some((name, implied, given))
+    })
+}
+
 type Tire = RoadTire<RingPatch, Arc<RoadSurface>>;
 
 /// One instance's road-mode tire: what an FMU state holds.
@@ -73,6 +99,12 @@ pub struct RoadTireModel {
     warned_deep: bool,
     /// Whether the FMU has warned that the patch left an OpenCRG road's grid.
     warned_outside: bool,
+    warned_supercritical: bool,
+    warned_travel: bool,
+    /// The hub at the start of the last step taken (as set, with its input derivatives) and the
+    /// step's size: what the next step's set positions are checked against.
+    last_step: Option<(HubMotion, f64)>,
+    warned_jump: bool,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -145,6 +177,10 @@ impl RoadTireModel {
             tire: None,
             warned_deep: false,
             warned_outside: false,
+            warned_supercritical: false,
+            warned_travel: false,
+            last_step: None,
+            warned_jump: false,
         }
     }
 
@@ -192,6 +228,7 @@ impl RoadTireModel {
     /// A tire built from the parameters, at the pending hub and spin, settled if
     /// `init.equilibrium` says so.
     fn build_tire(&self) -> Result<Tire, String> {
+        self.ring.check_static_stiffness().map_err(|e| e.to_string())?;
         let mut ring = RingTire::new(self.ring, self.propagator).map_err(|e| e.to_string())?;
         ring.set_gravity(self.gravity).map_err(|e| e.to_string())?;
         ring.set_time(self.start_time);
@@ -303,6 +340,122 @@ impl RoadTireModel {
         WARNING
     }
 
+    /// The critical speed of Eq. 39 of the ring's parameters [rad/s]; infinite where no mode has one.
+    fn omega_critical(&self) -> f64 {
+        ref_ring::modal::critical_speed(&self.ring).unwrap_or(f64::INFINITY)
+    }
+
+    /// Warns once when the spin exceeds the ring's critical speed (Eq. 39), as ref_tire does; the
+    /// step is taken all the same.
+    #[inline]
+    fn warn_if_supercritical(&mut self, log: &Logger) -> fmi_sys::fmi2::fmi2Status {
+        let Some(tire) = &self.tire else { return OK };
+        match tire.ring().ring().critical_speed() {
+            Some(critical) if !self.warned_supercritical && tire.omega().abs() > critical => {
+                self.warn_supercritical(log, tire.omega(), critical)
+            }
+            _ => OK,
+        }
+    }
+
+    #[cold]
+    fn warn_supercritical(&mut self, log: &Logger, omega: f64, critical: f64) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_supercritical = true;
+        let damped = match self.ring.damping {
+            ref_ring::Damping::ModalRatio(z) => z > 0.0,
+            ref_ring::Damping::Distributed { radial, tangential } => radial + tangential > 0.0,
+        };
+        let consequence = if damped {
+            "with damping the n = 1 response grows exponentially (Sec. 6.2); the forces are not physical"
+        } else {
+            "the undamped ring stays bounded, but any damping would make it grow"
+        };
+        log.log(WARNING, &format!("omega = {omega} rad/s exceeds omega_critical = {critical} rad/s: {consequence}"));
+        WARNING
+    }
+
+    /// Warns once when the hub travels further along the road in one substep than the contact
+    /// points are apart (r times their angular spacing): a road feature shorter than that can be
+    /// passed between two substeps without being felt. The step is taken all the same.
+    #[inline]
+    fn warn_if_travel_exceeds_spacing(
+        &mut self,
+        log: &Logger,
+        start: &HubMotion,
+        step: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        if self.warned_travel {
+            return OK;
+        }
+        let substep = step / self.contact.substeps(step);
+        // |vx| is largest at an end of the step (vx is linear in time over it).
+        let speed = start.vx.abs().max((start.vx + start.ax * step).abs());
+        let (travel, spacing) = (speed * substep, self.ring.radius * self.contact.spacing());
+        if travel <= spacing {
+            return OK;
+        }
+        self.warn_travel(log, speed, substep, travel, spacing)
+    }
+
+    #[cold]
+    fn warn_travel(
+        &mut self,
+        log: &Logger,
+        speed: f64,
+        substep: f64,
+        travel: f64,
+        spacing: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_travel = true;
+        log.log(
+            WARNING,
+            &format!(
+                "the hub travels {travel} m along the road in one substep of {substep} s (at hub.vx = {speed} m/s), more \
+                 than the contact points' spacing of {spacing} m (ring.r times 2 contact.arc / (contact.points - 1)): \
+                 road features shorter than that can be skipped; set contact.h below {} s",
+                spacing / speed
+            ),
+        );
+        WARNING
+    }
+
+    /// Warns once when the positions set for the next step disagree with the velocities
+    /// ([`hub_jump`]): the hub jumps while its velocity says otherwise (a position driven from a
+    /// table with its velocity left at 0). The step is taken all the same.
+    #[inline]
+    fn warn_if_hub_jumps(&mut self, log: &Logger, now: &HubMotion) -> fmi_sys::fmi2::fmi2Status {
+        match self.last_step {
+            Some((before, step)) if !self.warned_jump => match hub_jump(&before, step, now) {
+                Some((name, implied, given)) => self.warn_jump(log, name, implied, given, step),
+                None => OK,
+            },
+            _ => OK,
+        }
+    }
+
+    #[cold]
+    fn warn_jump(
+        &mut self,
+        log: &Logger,
+        name: &str,
+        implied: f64,
+        given: f64,
+        step: f64,
+    ) -> fmi_sys::fmi2::fmi2Status {
+        self.warned_jump = true;
+        let velocity = if name == "hub.x" { "hub.vx" } else { "hub.vz" };
+        log.log(
+            WARNING,
+            &format!(
+                "{name} was set to move at {implied} m/s over the last step of {step} s, but {velocity} says {given} m/s: \
+                 the hub jumps. The contact feels {velocity} (the tread damper, the hub's path within a step), so \
+                 set the velocities that go with the positions; a position that is not set again is dead-reckoned \
+                 from the velocities (docs/road.md, \"The hub inputs\")"
+            ),
+        );
+        WARNING
+    }
+
     #[cold]
     fn warn_deep(&mut self, log: &Logger, patch: &PatchOutputs) -> fmi_sys::fmi2::fmi2Status {
         self.warned_deep = true;
@@ -346,7 +499,7 @@ impl FmuModel for RoadTireModel {
         let road = if self.road_file.is_empty() { "a flat road".to_owned() } else { format!("\"{}\"", self.road_file) };
         let how = if self.init_equilibrium { "settled" } else { "at rest" };
         log.log(OK, &format!("initialized on {road}, the ring {how}"));
-        Ok(OK)
+        Ok(self.warn_if_supercritical(log))
     }
 
     fn do_step(&mut self, communication_point: f64, step: f64, log: &Logger) -> CallResult {
@@ -367,13 +520,17 @@ impl FmuModel for RoadTireModel {
             return Err(format!("at t = {communication_point}: {e}; the step was not taken"));
         }
         let (patch, hub_x) = (*tire.outputs(), tire.hub().x);
+        let jump = self.warn_if_hub_jumps(log, &hub);
+        self.last_step = Some((hub, step));
+        let travel = self.warn_if_travel_exceeds_spacing(log, &hub, step);
+        let supercritical = self.warn_if_supercritical(log);
         if patch.penetration > DEEP_PENETRATION && !self.warned_deep {
             return Ok(self.warn_deep(log, &patch));
         }
-        if !self.warned_outside && self.outside_the_grid(hub_x) {
-            return Ok(self.warn_outside(log, hub_x));
-        }
-        Ok(OK)
+        let outside =
+            if !self.warned_outside && self.outside_the_grid(hub_x) { self.warn_outside(log, hub_x) } else { OK };
+        // One status: every warning above has been logged.
+        Ok([jump, travel, supercritical, outside].into_iter().find(|&s| s != OK).unwrap_or(OK))
     }
 
     fn time(&self) -> f64 {
@@ -415,6 +572,11 @@ impl FmuModel for RoadTireModel {
                 Binding::WheelTorque => self.wheel_torques().0,
                 Binding::WheelBrake => self.wheel_torques().1,
                 Binding::Omega => omega,
+                // Infinite where no mode has a critical speed: the one value not refused as such.
+                Binding::OmegaCritical => {
+                    *value = self.omega_critical();
+                    continue;
+                }
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
                     (None, Some(tire)) if var.causality == fmu_kit::Causality::Output => self.output(tire, b),
@@ -646,6 +808,14 @@ pub struct Payload {
     warned_deep: bool,
     #[serde(default)]
     warned_outside: bool,
+    #[serde(default)]
+    warned_supercritical: bool,
+    #[serde(default)]
+    warned_travel: bool,
+    #[serde(default)]
+    last_step: Option<(HubMotion, f64)>,
+    #[serde(default)]
+    warned_jump: bool,
     tire: Option<SavedTire>,
 }
 
@@ -671,6 +841,10 @@ impl Payload {
             start_time: m.start_time,
             warned_deep: m.warned_deep,
             warned_outside: m.warned_outside,
+            warned_supercritical: m.warned_supercritical,
+            warned_travel: m.warned_travel,
+            last_step: m.last_step,
+            warned_jump: m.warned_jump,
             tire,
         }
     }
@@ -688,6 +862,9 @@ impl Payload {
             && self.pending_wheel.0.is_finite()
             && self.pending_wheel.1.is_finite()
             && self.pending_wheel.1 >= 0.0
+            && self.last_step.is_none_or(|(hub, step)| {
+                hub.named().iter().all(|(_, v)| v.is_finite()) && step > 0.0 && step.is_finite()
+            })
             && self.start_time.is_finite()
             && self.road_v.is_finite();
         if !finite {
@@ -710,6 +887,10 @@ impl Payload {
             tire: None,
             warned_deep: self.warned_deep,
             warned_outside: self.warned_outside,
+            warned_supercritical: self.warned_supercritical,
+            warned_travel: self.warned_travel,
+            last_step: self.last_step,
+            warned_jump: self.warned_jump,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;
