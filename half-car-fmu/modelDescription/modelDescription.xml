@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from half-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{6d9e3c77-aaf6-55b6-8fdb-cafc3be34698}" description="A pitch-plane half car (body bounce and pitch, front and rear hubs) driven by two road-mode tire FMUs&apos; axle forces" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{70b4f99f-0dc0-5d3e-b7a5-7b3a5222f1af}" description="A pitch-plane half car (body bounce and pitch, front and rear hubs) driven by two road-mode tire FMUs&apos; axle forces" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="half_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -99,10 +99,10 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="front.tire.static_deflection" valueReference="18" description="init.equilibrium: the front road-mode tire&apos;s static deflection under front.contact.Fz0 (road height + ring.r - front.hub.z at rest, &gt; 0 compressed)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.01056"/>
+      <Real unit="m" start="0.017888909825638"/>
     </ScalarVariable>
     <ScalarVariable name="rear.tire.static_deflection" valueReference="19" description="init.equilibrium: the rear road-mode tire&apos;s static deflection under rear.contact.Fz0 (road height + ring.r - rear.hub.z at rest, &gt; 0 compressed)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.00854"/>
+      <Real unit="m" start="0.015324530768673"/>
     </ScalarVariable>
     <ScalarVariable name="front.road.z0" valueReference="20" description="init.equilibrium: the road height under the front hub at the start (the front tire&apos;s road)" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
@@ -123,7 +123,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="axle.extrapolation" valueReference="26" description="0 front.axle.Fz and rear.axle.Fz held over each step, 1 each extrapolated linearly from its last two values (second order with road-mode tires; docs/road.md, Co-simulation)" causality="parameter" variability="fixed">
-      <Integer min="0" max="1" start="0"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="front.axle.Fz" valueReference="27" description="Force of the front tire on the front hub, z up (the front tire&apos;s axle.Fz)" causality="input" variability="continuous">
       <Real unit="N" start="3598.3161543973474"/>
@@ -209,6 +209,21 @@
     <ScalarVariable name="seat.az" valueReference="54" description="Vertical acceleration of the seat point, body.az - seat.x body.pitch_acceleration (without gravity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="init.from_tires" valueReference="55" description="init.equilibrium: place the hubs at front/rear.init.hub.z, the tires&apos; start heights under front/rear.init.Fz (connect them to each road-mode tire&apos;s init.hub.z and init.Fz), instead of road.z0 + ring.r - tire.static_deflection" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.init.Fz" valueReference="56" description="The static front axle force front.axle.Fz0, as an output (to the front tire&apos;s init.Fz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.init.Fz" valueReference="57" description="The static rear axle force rear.axle.Fz0, as an output (to the rear tire&apos;s init.Fz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="front.init.hub.z" valueReference="58" description="init.from_tires: the front hub height of the start (from the front tire&apos;s init.hub.z); used only in Initialization Mode" causality="input" variability="continuous">
+      <Real unit="m" start="0.26711109017436196"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear.init.hub.z" valueReference="59" description="init.from_tires: the rear hub height of the start (from the rear tire&apos;s init.hub.z); used only in Initialization Mode" causality="input" variability="continuous">
+      <Real unit="m" start="0.26967546923132696"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -238,6 +253,8 @@
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23"/>
@@ -270,6 +287,8 @@
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -67,6 +67,9 @@ pub enum Binding {
     PitchRate,
     PitchAcceleration,
     SeatAz,
+    InitFromTires,
+    InitFz(Axle),
+    InitHubZ(Axle),
 }
 
 /// The units of the table.
@@ -123,12 +126,12 @@ pub fn axle_fz_start() -> PerAxle {
 /// REF ring's static deflection under the defaults' wheel loads (3662.4 N, 2959.35 N) taken as
 /// point loads, scaled from its 9.523 mm under the quarter car's 3301.38 N. A road-mode tire's
 /// patch and tread change them: set them to that tire's static deflections.
-pub const FRONT_TIRE_STATIC_DEFLECTION_START: f64 = 0.01056;
-pub const REAR_TIRE_STATIC_DEFLECTION_START: f64 = 0.00854;
+pub const FRONT_TIRE_STATIC_DEFLECTION_START: f64 = 0.017888909825638;
+pub const REAR_TIRE_STATIC_DEFLECTION_START: f64 = 0.015324530768673;
 
 /// Start value of `axle.extrapolation`: 0, the axle forces held over each step (the quarter
 /// car's too).
-pub const AXLE_EXTRAPOLATION_START: i32 = 0;
+pub const AXLE_EXTRAPOLATION_START: i32 = 1;
 
 /// The variable table, in value-reference order.
 pub fn variables() -> Vec<Variable<Binding>> {
@@ -269,6 +272,26 @@ pub fn variables() -> Vec<Variable<Binding>> {
     t.push("body.pitch_acceleration", Output, calculated("rad/s2"), B::PitchAcceleration, "Pitch acceleration");
     let seat_az = "Vertical acceleration of the seat point, body.az - seat.x body.pitch_acceleration (without gravity)";
     t.push("seat.az", Output, calculated("m/s2"), B::SeatAz, seat_az);
+    // The start from the tires (last, so that the other value references stay as they were).
+    let text = "init.equilibrium: place the hubs at front/rear.init.hub.z, the tires' start heights under \
+                front/rear.init.Fz (connect them to each road-mode tire's init.hub.z and init.Fz), instead of \
+                road.z0 + ring.r - tire.static_deflection";
+    t.push("init.from_tires", Parameter, Kind::Boolean { start: false }, B::InitFromTires, text);
+    for axle in Axle::BOTH {
+        let p = axle.prefix();
+        let text = format!("The static {p} axle force {p}.axle.Fz0, as an output (to the {p} tire's init.Fz)");
+        t.push(format!("{p}.init.Fz"), Output, calculated("N"), B::InitFz(axle), text);
+    }
+    let r = defaults.radius;
+    let hub_z = per_axle(r - FRONT_TIRE_STATIC_DEFLECTION_START, r - REAR_TIRE_STATIC_DEFLECTION_START);
+    for axle in Axle::BOTH {
+        let p = axle.prefix();
+        let text = format!(
+            "init.from_tires: the {p} hub height of the start (from the {p} tire's init.hub.z); used only in \
+             Initialization Mode"
+        );
+        t.push(format!("{p}.init.hub.z"), Input, real("m", hub_z(axle)), B::InitHubZ(axle), text);
+    }
     t.build()
 }
 

@@ -74,6 +74,10 @@ pub struct Start {
     pub tire_deflection: PerAxle,
     /// `front/rear.road.z0` [m].
     pub road_z: PerAxle,
+    /// `init.from_tires`: the hubs at `hub_z` rather than on the deflections and road heights.
+    pub from_tires: bool,
+    /// `front/rear.init.hub.z` [m]: the tires' start heights (inputs).
+    pub hub_z: PerAxle,
 }
 
 impl Default for Start {
@@ -85,6 +89,11 @@ impl Default for Start {
                 description::REAR_TIRE_STATIC_DEFLECTION_START,
             ),
             road_z: PerAxle::default(),
+            from_tires: false,
+            hub_z: PerAxle::new(
+                HalfCarParameters::default().radius - description::FRONT_TIRE_STATIC_DEFLECTION_START,
+                HalfCarParameters::default().radius - description::REAR_TIRE_STATIC_DEFLECTION_START,
+            ),
         }
     }
 }
@@ -197,11 +206,27 @@ impl HalfCarModel {
                     loads.rear
                 ));
             }
-            car.place_at_equilibrium(self.start.tire_deflection, self.start.road_z)
-                .map_err(|e| format!("init.equilibrium = true: {e}"))?;
+            // From the tires: hub.z = road + ring.r - deflection with the road at the hub height
+            // less ring.r and no deflection.
+            let (deflection, road_z) = if self.start.from_tires {
+                let r = p.radius;
+                (PerAxle::default(), PerAxle::new(self.start.hub_z.front - r, self.start.hub_z.rear - r))
+            } else {
+                (self.start.tire_deflection, self.start.road_z)
+            };
+            car.place_at_equilibrium(deflection, road_z).map_err(|e| format!("init.equilibrium = true: {e}"))?;
             // Legal but extreme road heights or deflections: the placed body overflows.
             if car.set_state(car.state()).is_err() {
                 let (r, d) = (self.start.road_z, self.start.tire_deflection);
+                if self.start.from_tires {
+                    let h = self.start.hub_z;
+                    return Err(format!(
+                        "init.equilibrium = true: the equilibrium on front.init.hub.z = {}, rear.init.hub.z = {} is \
+                         not finite: {OVERFLOW}",
+                        format_real(h.front),
+                        format_real(h.rear)
+                    ));
+                }
                 return Err(format!(
                     "init.equilibrium = true: the equilibrium on front.road.z0 = {}, rear.road.z0 = {}, \
                      front.tire.static_deflection = {} and rear.tire.static_deflection = {} is not finite: {OVERFLOW}",
@@ -313,7 +338,10 @@ impl FmuModel for HalfCarModel {
         car.set_inputs(self.inputs).map_err(|e| e.to_string())?;
         self.car = Some(car);
         self.axle_fz_set = [false; 2];
-        let how = if self.start.equilibrium {
+        let how = if self.start.equilibrium && self.start.from_tires {
+            let h = self.start.hub_z;
+            format!("at equilibrium on the tires' start heights {} m (front), {} m (rear)", h.front, h.rear)
+        } else if self.start.equilibrium {
             let d = self.start.tire_deflection;
             format!("at equilibrium on the tire deflections {} m (front), {} m (rear)", d.front, d.rear)
         } else {
@@ -361,6 +389,8 @@ impl FmuModel for HalfCarModel {
                 Binding::AxleFz(Axle::Rear) => self.inputs.rear_fz,
                 Binding::TireStaticDeflection(axle) => axle_value(&self.start.tire_deflection, axle),
                 Binding::StartRoadZ(axle) => axle_value(&self.start.road_z, axle),
+                Binding::InitFz(axle) => axle_value(&p.static_axle_forces(), axle),
+                Binding::InitHubZ(axle) => axle_value(&self.start.hub_z, axle),
                 binding => match output_value(&o, &s, p, binding) {
                     Some(v) => v,
                     None => {
@@ -385,7 +415,11 @@ impl FmuModel for HalfCarModel {
     }
 
     fn get_boolean(&self, var: &Variable<Binding>) -> Option<bool> {
-        (var.binding == Binding::InitEquilibrium).then_some(self.start.equilibrium)
+        match var.binding {
+            Binding::InitEquilibrium => Some(self.start.equilibrium),
+            Binding::InitFromTires => Some(self.start.from_tires),
+            _ => None,
+        }
     }
 
     fn set_real(&mut self, var: &Variable<Binding>, value: f64) -> Result<(), String> {
@@ -393,6 +427,7 @@ impl FmuModel for HalfCarModel {
             Binding::AxleFz(Axle::Front) => (self.inputs.front_fz, self.axle_fz_set[0]) = (value, true),
             Binding::AxleFz(Axle::Rear) => (self.inputs.rear_fz, self.axle_fz_set[1]) = (value, true),
             Binding::StartRoadZ(axle) => *axle_field(&mut self.start.road_z, axle) = value,
+            Binding::InitHubZ(axle) => *axle_field(&mut self.start.hub_z, axle) = value,
             Binding::TireStaticDeflection(axle) => {
                 check_deflection(axle, value).map_err(|e| format!("{e}; the value was not set"))?;
                 *axle_field(&mut self.start.tire_deflection, axle) = value;
@@ -424,6 +459,7 @@ impl FmuModel for HalfCarModel {
     fn set_boolean(&mut self, var: &Variable<Binding>, value: bool) -> Result<(), String> {
         match var.binding {
             Binding::InitEquilibrium => self.start.equilibrium = value,
+            Binding::InitFromTires => self.start.from_tires = value,
             _ => return Err(var.not_of_type("Boolean")),
         }
         Ok(())
@@ -431,7 +467,14 @@ impl FmuModel for HalfCarModel {
 
     /// The inputs, the start road heights and init.equilibrium take every value the kit accepts.
     fn may_refuse(var: &Variable<Binding>) -> bool {
-        !matches!(var.binding, Binding::AxleFz(_) | Binding::StartRoadZ(_) | Binding::InitEquilibrium)
+        !matches!(
+            var.binding,
+            Binding::AxleFz(_)
+                | Binding::StartRoadZ(_)
+                | Binding::InitEquilibrium
+                | Binding::InitFromTires
+                | Binding::InitHubZ(_)
+        )
     }
 
     fn save_settable(&self) -> Settable {
@@ -564,6 +607,10 @@ pub struct Payload {
     axle_fz_set: [bool; 2],
     start_time: f64,
     car: Option<SavedCar>,
+    #[serde(default)]
+    init_from_tires: bool,
+    #[serde(default)]
+    init_hub_z: [f64; 2],
 }
 
 impl Payload {
@@ -584,13 +631,21 @@ impl Payload {
             axle_fz_set: m.axle_fz_set,
             start_time: m.start_time,
             car,
+            init_from_tires: m.start.from_tires,
+            init_hub_z: pair(m.start.hub_z),
         }
     }
 
     /// Checks the content and rebuilds the model.
     fn restore(self, state: FmiState) -> Result<HalfCarModel, String> {
         let params = self.params.parameters().map_err(|e| format!("serialized state has an invalid parameter: {e}"))?;
-        let finite = self.inputs.iter().chain(&self.road_z0).chain([&self.start_time]).all(|v| v.is_finite());
+        let finite = self
+            .inputs
+            .iter()
+            .chain(&self.road_z0)
+            .chain(&self.init_hub_z)
+            .chain([&self.start_time])
+            .all(|v| v.is_finite());
         if !finite {
             return Err("serialized state holds a non-finite value".into());
         }
@@ -629,6 +684,8 @@ impl Payload {
                 equilibrium: self.init_equilibrium,
                 tire_deflection: per_axle(self.tire_static_deflection),
                 road_z: per_axle(self.road_z0),
+                from_tires: self.init_from_tires,
+                hub_z: per_axle(self.init_hub_z),
             },
             inputs: inputs_of(self.inputs),
             axle_force,

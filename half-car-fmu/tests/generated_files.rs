@@ -32,6 +32,6 @@ fn model_structure_declares_the_feedthrough() {
         assert!(xml.contains(&unknown(&v.name, deps)), "{}: {}", v.name, unknown(&v.name, deps));
         outputs += 1;
     }
-    // 9 per axle and 8 of the body and seat.
-    assert_eq!(outputs, 26);
+    // 10 per axle (init.Fz among them) and 8 of the body and seat.
+    assert_eq!(outputs, 28);
 }

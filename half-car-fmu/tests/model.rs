@@ -81,6 +81,10 @@ fn physics_outputs(car: &HalfCar) -> Vec<(String, f64)> {
     ] {
         v.push((name.to_string(), value));
     }
+    // The static axle forces, for the tires' init.Fz.
+    let statics = p.static_axle_forces();
+    v.push(("front.init.Fz".to_string(), statics.front));
+    v.push(("rear.init.Fz".to_string(), statics.rear));
     v
 }
 
@@ -157,14 +161,17 @@ fn the_table_is_valid_and_its_start_values_are_the_physics_defaults() {
         assert!(vars[..i].iter().all(|o| o.binding != v.binding), "{:?} twice", v.binding);
     }
     assert_eq!(m.get_boolean(&var("init.equilibrium")), Some(true));
-    // Held by default, as the quarter car.
-    assert_eq!(m.get_integer(&var("axle.extrapolation")), Some(AxleForce::Held.code()));
-    // The static deflections' start values are the documented estimate: the REF ring's 9.523 mm
-    // at 3301.38 N, scaled to the wheel loads, to 0.01 mm.
-    for (name, load) in [("front.tire.static_deflection", contact.front), ("rear.tire.static_deflection", contact.rear)]
-    {
-        let estimate = load * 9.523038e-3 / 3301.383845602653;
-        assert!((get(&m, name) - estimate).abs() < 1e-5, "{name}: {} vs {estimate}", get(&m, name));
+    // Extrapolated by default, as docs/half-car.md recommends for road-mode tires (second order).
+    assert_eq!(m.get_integer(&var("axle.extrapolation")), Some(AxleForce::Extrapolated.code()));
+    // The static deflections' start values are the default road tire's under the static axle
+    // forces (tests/start_on_the_tires.rs checks them against the road-tire crate's statics), and
+    // the start hub heights from the tires default to the same heights.
+    assert_eq!(m.get_boolean(&var("init.from_tires")), Some(false));
+    for axle in ["front", "rear"] {
+        let (deflection, hub_z) =
+            (get(&m, &format!("{axle}.tire.static_deflection")), get(&m, &format!("{axle}.init.hub.z")));
+        assert_eq!(hub_z, d.radius - deflection, "{axle}");
+        assert_eq!(get(&m, &format!("{axle}.init.Fz")), get(&m, &format!("{axle}.axle.Fz0")), "{axle}");
     }
 }
 

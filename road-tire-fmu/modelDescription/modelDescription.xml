@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{2f1c1cf5-1289-5148-9cdc-5f19bc688e8d}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{763b0ae1-6f97-53be-9707-91345399c581}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -383,6 +383,12 @@
     <ScalarVariable name="ring.w[72]" valueReference="108" description="Radial ring displacement at 355 deg from the downward vertical" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="init.Fz" valueReference="109" description="With init.equilibrium: the axle.Fz to stand under at the start (from the vehicle&apos;s static axle force); the start hub height is then the one at which the settled tire carries it, not hub.z. 0 = start at hub.z. Used only in Initialization Mode" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.hub.z" valueReference="110" description="The start&apos;s hub height: where the settled tire carries init.Fz, or hub.z as set at initialization when init.Fz = 0 (to the vehicle&apos;s hub height of its start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -467,6 +473,7 @@
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -550,6 +557,7 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="111"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -40,6 +40,7 @@ pub enum Binding {
     HubAx,
     HubAz,
     Omega,
+    InitLoad,
     AxleFx,
     AxleFz,
     AxleMy,
@@ -49,6 +50,7 @@ pub enum Binding {
     ContactLength,
     ContactPenetration,
     RoadZ,
+    InitHubZ,
     /// ring.w[k + 1], at 2 pi k / 72 from the downward vertical.
     RingW(usize),
 }
@@ -176,5 +178,13 @@ pub fn variables() -> Vec<RoadVariable> {
         let text = format!("Radial ring displacement at {} deg from the downward vertical", k * 360 / PROFILE_POINTS);
         t.push(format!("ring.w[{}]", k + 1), Output, output("m"), B::RingW(k), text);
     }
+    // The start under a load (last, so that the other value references stay as they were).
+    let text = "With init.equilibrium: the axle.Fz to stand under at the start (from the vehicle's static axle force); \
+                the start hub height is then the one at which the settled tire carries it, not hub.z. 0 = start at hub.z. \
+                Used only in Initialization Mode";
+    t.push("init.Fz", Input, real("N", Some(0.0)), B::InitLoad, text);
+    let text = "The start's hub height: where the settled tire carries init.Fz, or hub.z as set at initialization \
+                when init.Fz = 0 (to the vehicle's hub height of its start)";
+    t.push("init.hub.z", Output, output("m"), B::InitHubZ, text);
     t.build()
 }

@@ -64,6 +64,10 @@ pub struct RoadTireModel {
     start_time: f64,
     tire: Option<Tire>,
     warned_deep: bool,
+    /// `init.Fz`: the axle load of the start [N]; 0 = start at hub.z.
+    init_load: f64,
+    /// `init.hub.z` once initialized: the hub height of the start.
+    start_hub_z: f64,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -79,6 +83,7 @@ pub struct Settable {
     pending: (HubMotion, f64),
     derivatives: [Option<f64>; 4],
     hub: Option<(HubMotion, f64)>,
+    init_load: f64,
 }
 
 const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input); restore an earlier FMU \
@@ -130,6 +135,8 @@ impl RoadTireModel {
             start_time: 0.0,
             tire: None,
             warned_deep: false,
+            init_load: 0.0,
+            start_hub_z: ring.radius,
         }
     }
 
@@ -176,7 +183,10 @@ impl RoadTireModel {
         tire.set_hub(hub).map_err(|e| e.to_string())?;
         tire.set_omega(omega).map_err(|e| e.to_string())?;
         tire.set_time(self.start_time);
-        if self.init_equilibrium {
+        if self.init_equilibrium && self.init_load > 0.0 {
+            tire.settle_under_load(self.init_load, |t| t.ring().ring().axle_load().fz)
+                .map_err(|e| format!("init.equilibrium = true, init.Fz = {}: {e}", self.init_load))?;
+        } else if self.init_equilibrium {
             tire.settle().map_err(|e| format!("init.equilibrium = true: {e}"))?;
         }
         Ok(tire)
@@ -194,6 +204,7 @@ impl RoadTireModel {
             pending: self.pending,
             derivatives: self.derivatives,
             hub: self.tire.as_ref().map(|t| (*t.hub(), t.omega())),
+            init_load: self.init_load,
         }
     }
 
@@ -237,6 +248,8 @@ impl RoadTireModel {
             Binding::ContactLength => patch.length,
             Binding::ContactPenetration => patch.penetration,
             Binding::RoadZ => tire.road_height(),
+            Binding::InitHubZ if self.tire.is_some() => self.start_hub_z,
+            Binding::InitHubZ => tire.hub().z,
             Binding::RingW(k) => tire.ring().ring().radial_displacement_at(TAU * k as f64 / PROFILE_POINTS as f64),
             _ => f64::NAN,
         }
@@ -281,7 +294,9 @@ impl FmuModel for RoadTireModel {
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> CallResult {
-        self.tire = Some(self.build_tire()?);
+        let tire = self.build_tire()?;
+        self.start_hub_z = tire.hub().z;
+        self.tire = Some(tire);
         let road = if self.road_file.is_empty() { "a flat road".to_owned() } else { format!("\"{}\"", self.road_file) };
         let how = if self.init_equilibrium { "settled" } else { "at rest" };
         log.log(OK, &format!("initialized on {road}, the ring {how}"));
@@ -343,6 +358,7 @@ impl FmuModel for RoadTireModel {
                 Binding::ContactArc => self.contact.arc,
                 Binding::ContactSubstep => self.contact.substep,
                 Binding::Omega => omega,
+                Binding::InitLoad => self.init_load,
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
                     (None, Some(tire)) if var.causality == fmu_kit::Causality::Output => self.output(tire, b),
@@ -385,6 +401,13 @@ impl FmuModel for RoadTireModel {
                     Ok(())
                 }
             },
+            Binding::InitLoad if !ref_ring::Range::NonNegative.allows(value) => Err(format!(
+                "init.Fz = {value} is out of range: it must be finite and >= 0 (0: start at hub.z); the value was not set"
+            )),
+            Binding::InitLoad => {
+                self.init_load = value;
+                Ok(())
+            }
             Binding::Ring(p) => self.set_ring_parameter(p, value),
             Binding::Gravity if !ref_ring::Range::NonNegative.allows(value) => {
                 Err(format!("gravity = {value} is out of range: it must be finite and >= 0; the value was not set"))
@@ -461,7 +484,7 @@ impl FmuModel for RoadTireModel {
     /// The inputs (hub.* and omega) refuse only values that are not finite, which the kit
     /// refuses before: a set of inputs needs no saved copy (no allocation on the step path).
     fn may_refuse(var: &RoadVariable) -> bool {
-        var.causality != fmu_kit::Causality::Input
+        var.causality != fmu_kit::Causality::Input || var.binding == Binding::InitLoad
     }
 
     fn save_settable(&self) -> Settable {
@@ -472,6 +495,7 @@ impl FmuModel for RoadTireModel {
         (self.ring, self.propagator, self.gravity, self.init_equilibrium, self.contact) =
             (s.ring, s.propagator, s.gravity, s.init_equilibrium, s.contact);
         (self.road_file, self.road, self.pending, self.derivatives) = (s.road_file, s.road, s.pending, s.derivatives);
+        self.init_load = s.init_load;
         if let (Some(tire), Some((hub, omega))) = (self.tire.as_mut(), s.hub) {
             // Both were accepted by this tire before.
             let _ = tire.set_hub(hub);
@@ -513,6 +537,10 @@ pub struct Payload {
     start_time: f64,
     warned_deep: bool,
     tire: Option<SavedTire>,
+    #[serde(default)]
+    init_load: f64,
+    #[serde(default)]
+    start_hub_z: f64,
 }
 
 impl Payload {
@@ -535,6 +563,8 @@ impl Payload {
             start_time: m.start_time,
             warned_deep: m.warned_deep,
             tire,
+            init_load: m.init_load,
+            start_hub_z: m.start_hub_z,
         }
     }
 
@@ -548,7 +578,10 @@ impl Payload {
         }
         let finite = self.pending.0.named().iter().all(|(_, v)| v.is_finite())
             && self.pending.1.is_finite()
-            && self.start_time.is_finite();
+            && self.start_time.is_finite()
+            && self.start_hub_z.is_finite()
+            && self.init_load.is_finite()
+            && self.init_load >= 0.0;
         if !finite {
             return Err("serialized state holds a non-finite value".into());
         }
@@ -566,6 +599,8 @@ impl Payload {
             start_time: self.start_time,
             tire: None,
             warned_deep: self.warned_deep,
+            init_load: self.init_load,
+            start_hub_z: self.start_hub_z,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;

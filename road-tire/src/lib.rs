@@ -15,10 +15,12 @@ pub mod params;
 pub mod ring_api;
 pub mod road_surface;
 pub mod solve;
+pub mod statics;
 pub mod tire;
 
 pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry};
 pub use params::{ContactParameter, ContactParameterError, ContactParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;
+pub use statics::SettleUnderLoadError;
 pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError};
