@@ -82,11 +82,16 @@ def components(
     deflection: dict[str, float] | None = None,
     tire: dict[str, tuple[str, object]] | None = None,
     extrapolation: int = EXTRAPOLATION,
+    from_tires: bool = False,
 ) -> Components:
     """The system's components for a speed [m/s], a road file (both tires; "" = flat), the static
     deflections [m] of the tire (default: STATIC_DEFLECTION), tire parameters {name: (type,
     value)} beyond the FMU's defaults (a parameter file's) and the car's axle.extrapolation (0: the
-    axle forces held, and a master gives the tires the plain hub.az; reftire.ride.hub_outputs)."""
+    axle forces held, and a master gives the tires the plain hub.az; reftire.ride.hub_outputs).
+    from_tires: the start from the initialization exchange (the system files): the car's
+    init.from_tires, each tire settling under the car's static axle force (init.Fz) and the car
+    taking its start height (init.hub.z); no deflection or road height is set, and `deflection`
+    is not used. Without it (the study's fmpy master), the car places itself on `deflection`."""
     deflection = STATIC_DEFLECTION if deflection is None else deflection
     tire = dict(tire or {})
     start = {n: (tire[n][1] if n in tire else TIRE.start(n)) for n in ("ring.r", "ring.rho", "ring.A")}
@@ -99,9 +104,12 @@ def components(
         "init.equilibrium": ("Boolean", True),
         "axle.extrapolation": ("Integer", int(extrapolation)),
     }
-    for axle in AXLES:
-        car[f"{axle}.tire.static_deflection"] = ("Real", float(deflection[axle]))
-        car[f"{axle}.road.z0"] = ("Real", 0.0)
+    if from_tires:
+        car["init.from_tires"] = ("Boolean", True)
+    else:
+        for axle in AXLES:
+            car[f"{axle}.tire.static_deflection"] = ("Real", float(deflection[axle]))
+            car[f"{axle}.road.z0"] = ("Real", 0.0)
     out: Components = {"car": (CAR_FMU, car)}
     hub_x = {"front": CAR.start("body.a"), "rear": -CAR.start("body.b")}
     for axle in AXLES:
@@ -113,11 +121,12 @@ def components(
                 "road.file": ("String", road_file),
                 # Input start values: the car's outputs at its equilibrium.
                 "hub.x": ("Real", float(hub_x[axle])),
-                "hub.z": ("Real", r - float(deflection[axle])),
                 "hub.vx": ("Real", float(speed)),
                 "omega": ("Real", float(speed) / r),
             }
         )
+        if not from_tires:
+            values["hub.z"] = ("Real", r - float(deflection[axle]))
         out[axle] = (TIRE_FMU, values)
     return out
 
@@ -127,6 +136,11 @@ CAR_HUB_OUTPUTS = dict(zip(HUB_SIGNALS, ride.hub_outputs(EXTRAPOLATION)))
 CONNECTIONS = [(("car", f"{axle}.{CAR_HUB_OUTPUTS[s]}"), (axle, s)) for axle in AXLES for s in HUB_SIGNALS]
 CONNECTIONS += [(("car", f"{axle}.wheel.omega"), (axle, "omega")) for axle in AXLES]
 CONNECTIONS += [((axle, "axle.Fz"), ("car", f"{axle}.axle.Fz")) for axle in AXLES]
+# The initialization exchange: each tire settles under the car's static axle force and the car
+# takes the height it settled at (docs/half-car.md, "Start on any road").
+INIT_CONNECTIONS = [(("car", f"{axle}.init.Fz"), (axle, "init.Fz")) for axle in AXLES]
+INIT_CONNECTIONS += [((axle, "init.hub.z"), ("car", f"{axle}.init.hub.z")) for axle in AXLES]
+CONNECTIONS += INIT_CONNECTIONS
 
 EXTRA_OUTPUTS = {
     "car": ["front.hub.az", "rear.hub.az", "seat.az", "body.z", "body.az", "body.pitch", "body.pitch_acceleration", "front.suspension.F",
@@ -141,7 +155,7 @@ def system(comps: Components | None = None) -> System:
         name="half-car",
         description="Half car (pitch plane) on two road-mode REF tires, one FMU, two instances",
         generator="scripts/half_car_system.py",
-        components=components() if comps is None else comps,
+        components=components(from_tires=True) if comps is None else comps,
         connections=CONNECTIONS,
         extra_outputs=EXTRA_OUTPUTS,
         descriptions={"car": half_car_description, "front": road_tire_description, "rear": road_tire_description},

@@ -13,10 +13,7 @@
         <InitialValue variable="gravity"><Real value="9.81"/></InitialValue>
         <InitialValue variable="init.equilibrium"><Boolean value="true"/></InitialValue>
         <InitialValue variable="axle.extrapolation"><Integer value="1"/></InitialValue>
-        <InitialValue variable="front.tire.static_deflection"><Real value="0.01789336055602892"/></InitialValue>
-        <InitialValue variable="front.road.z0"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="rear.tire.static_deflection"><Real value="0.015327824362155783"/></InitialValue>
-        <InitialValue variable="rear.road.z0"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="init.from_tires"><Boolean value="true"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="front" source="ref_tire_road.fmu" stepSize="0.001">
@@ -25,7 +22,6 @@
         <InitialValue variable="init.equilibrium"><Boolean value="true"/></InitialValue>
         <InitialValue variable="road.file"><String value=""/></InitialValue>
         <InitialValue variable="hub.x"><Real value="1.2"/></InitialValue>
-        <InitialValue variable="hub.z"><Real value="0.26710663944397106"/></InitialValue>
         <InitialValue variable="hub.vx"><Real value="20.0"/></InitialValue>
         <InitialValue variable="omega"><Real value="70.17543859649123"/></InitialValue>
       </InitialValues>
@@ -36,7 +32,6 @@
         <InitialValue variable="init.equilibrium"><Boolean value="true"/></InitialValue>
         <InitialValue variable="road.file"><String value=""/></InitialValue>
         <InitialValue variable="hub.x"><Real value="-1.5"/></InitialValue>
-        <InitialValue variable="hub.z"><Real value="0.2696721756378442"/></InitialValue>
         <InitialValue variable="hub.vx"><Real value="20.0"/></InitialValue>
         <InitialValue variable="omega"><Real value="70.17543859649123"/></InitialValue>
       </InitialValues>
@@ -106,6 +101,22 @@
     <VariableConnection>
       <Variable simulator="rear" name="axle.Fz"/>
       <Variable simulator="car" name="rear.axle.Fz"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="car" name="front.init.Fz"/>
+      <Variable simulator="front" name="init.Fz"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="car" name="rear.init.Fz"/>
+      <Variable simulator="rear" name="init.Fz"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="front" name="init.hub.z"/>
+      <Variable simulator="car" name="front.init.hub.z"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="rear" name="init.hub.z"/>
+      <Variable simulator="car" name="rear.init.hub.z"/>
     </VariableConnection>
   </Connections>
 </OspSystemStructure>

@@ -90,9 +90,11 @@ def test_every_input_is_connected_and_both_tires_are_one_fmu():
     assert inputs["front"] == inputs["rear"] == tire_inputs
     assert inputs["car"] == car_inputs
     for axle in hs.AXLES:  # each tire on its own axle
+        # The hub motion, and for the initialization exchange the static axle force.
         assert {ca for (a, ca), (b, _) in hs.CONNECTIONS if a == "car" and b == axle} == {
-            f"{axle}.{s}" for s in (*ride.hub_outputs(1), "wheel.omega")}
+            f"{axle}.{s}" for s in (*ride.hub_outputs(1), "wheel.omega", "init.Fz")}
         assert ((axle, "axle.Fz"), ("car", f"{axle}.axle.Fz")) in hs.CONNECTIONS
+        assert ((axle, "init.hub.z"), ("car", f"{axle}.init.hub.z")) in hs.CONNECTIONS
         # Second order: the car extrapolates, and the tire's hub.az is the car's mid-step value.
         assert (("car", f"{axle}.hub.az_mid"), (axle, "hub.az")) in hs.CONNECTIONS
     assert comps["car"][1]["axle.extrapolation"] == ("Integer", 1)
