@@ -11,14 +11,16 @@
 //!
 //! Initialization (`init.equilibrium` = true): in Initialization Mode and at
 //! fmi2ExitInitializationMode the car is placed at rest in the static equilibrium
-//! ([`HalfCar::place_at_equilibrium`]) on the parameters `front.tire.static_deflection`,
-//! `rear.tire.static_deflection` and the start road heights `front.road.z0`, `rear.road.z0`:
-//! hub.z = road + ring.r - deflection at each axle. The deflections are parameters, not inputs:
-//! a road-mode tire's own `init.equilibrium` settles its ring for the hub height it is given, so
-//! an input from the tire would close a loop in initialization. In Initialization Mode the
-//! outputs are those of that equilibrium with the static held inputs (`front.axle.Fz0`,
-//! `rear.axle.Fz0`): the hub accelerations are 0 whatever the inputs. From
-//! fmi2ExitInitializationMode on, the outputs use the inputs as set (held over each step).
+//! ([`HalfCar::place_at_equilibrium`]). With `init.from_tires` its hubs stand at the inputs
+//! `front.init.hub.z`, `rear.init.hub.z`: the heights at which the road-mode tires, given the
+//! car's static axle forces through the outputs `front.init.Fz`, `rear.init.Fz` (their
+//! `init.Fz`), carry them settled on their roads (their `init.hub.z`). The exchange flows car ->
+//! tire -> car once: no loop (docs/half-car.md, "Start on any road"). Without it, on the
+//! parameters `front/rear.tire.static_deflection` and `front/rear.road.z0`: hub.z = road + ring.r
+//! - deflection at each axle. In Initialization Mode the outputs are those of that equilibrium
+//! with the static held inputs (`front.axle.Fz0`, `rear.axle.Fz0`): the hub accelerations are 0
+//! whatever the axle-force inputs. From fmi2ExitInitializationMode on, the outputs use the inputs
+//! as set (held or extrapolated over each step).
 //!
 //! `axle.extrapolation` = 1 ([`half_car::AxleForce::Extrapolated`]) extrapolates each axle force
 //! linearly from the values set at the last two communication points; until a new value is set

@@ -16,15 +16,18 @@ read the same road file (`road.file`; empty = the flat road, as committed: the c
 rest, a check of the start). The files are written by scripts/reftire/system.py, as the quarter
 car's (scripts/cosim_system.py).
 
-The start is the static equilibrium on a flat road at height 0: the car places itself on the
-tires' static deflections (front/rear.tire.static_deflection), and each tire settles its ring
-under the hub height it starts at (init.equilibrium). The deflections are the road tire's, not the
-half car's point-load estimates: the hub height at which the settled tire's axle.Fz equals the
-car's static axle force (front/rear.axle.Fz0), solved with the tire FMU (`static_deflection` in
-reftire.ride; tests/python/test_ride.py checks the constants below against it). The
-tires' input start values are the car's outputs at that equilibrium (hub.x = body.a and -body.b,
-hub.z = ring.r - deflection, hub.vx = speed, omega = speed / ring.r), so the tires settle at the
-right height whatever the master propagates during initialization.
+The start, in the system files, is the initialization exchange (docs/half-car.md, "Start on any
+road"): the car's init.from_tires; its front/rear.init.Fz (the static axle forces) go to the
+tires' init.Fz, each tire settles on its own road at the hub height where it carries that force,
+and its init.hub.z goes back to the car's front/rear.init.hub.z. No deflection, road height or
+hub height is set: any road (set both tires' road.file), any tire or car parameters. The tires'
+input start values hub.x = body.a and -body.b, hub.vx = speed and omega = speed / ring.r are the
+car's outputs (the geometry and the speed).
+
+The study's fmpy master (reftire.ride) uses components(from_tires=False): the car placed on the
+road tire's static deflections (front/rear.tire.static_deflection, solved with the tire FMU by
+`static_deflection` in reftire.ride; tests/python/test_ride.py checks STATIC_DEFLECTION against
+it) on a road that starts at height 0, the tires' hub.z at ring.r - deflection.
 
 `components(...)` gives the same description for another speed, road or tire: the ride study
 (reftire.ride_study) runs every point of its grid from it. scripts/half_car_system.py is the command.
