@@ -16,8 +16,8 @@
 //! car's static axle forces through the outputs `front.init.Fz`, `rear.init.Fz` (their
 //! `init.Fz`), carry them settled on their roads (their `init.hub.z`). The exchange flows car ->
 //! tire -> car once: no loop (docs/half-car.md, "Start on any road"). Without it, on the
-//! parameters `front/rear.tire.static_deflection` and `front/rear.road.z0`: hub.z = road + ring.r
-//! - deflection at each axle. In Initialization Mode the outputs are those of that equilibrium
+//! parameters `front/rear.tire.static_deflection` and `front/rear.road.z0`:
+//! hub.z = road + ring.r - deflection at each axle. In Initialization Mode the outputs are those of that equilibrium
 //! with the static held inputs (`front.axle.Fz0`, `rear.axle.Fz0`): the hub accelerations are 0
 //! whatever the axle-force inputs. From fmi2ExitInitializationMode on, the outputs use the inputs
 //! as set (held or extrapolated over each step).

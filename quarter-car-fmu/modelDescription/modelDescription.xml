@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from quarter-car-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{dff28656-18db-5a5b-bd5c-586225a5ca6f}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCar" guid="{d1811918-fe63-574e-8aa1-230b65cf7631}" description="A quarter car (body, suspension, hub) with a point-contact road, to drive the REF tire FMU in co-simulation" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quarter_car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -152,6 +152,15 @@
     <ScalarVariable name="hub.az_mid" valueReference="38" description="Hub acceleration predicted for the middle of the next step (hub.az + H/2 its rate, H the last step): to a road-mode tire&apos;s hub.az, which holds it over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="init.from_tire" valueReference="39" description="Road mode with init.equilibrium: place the hub at init.hub.z, the road-mode tire&apos;s start height under init.Fz (connect them to the tire&apos;s init.hub.z and init.Fz), instead of road.z + ring.r - tire.static_deflection" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.Fz" valueReference="40" description="The static axle force axle.Fz0, as an output (to a road-mode tire&apos;s init.Fz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.hub.z" valueReference="41" description="init.from_tire: the hub height of the start (from the tire&apos;s init.hub.z); used only in Initialization Mode" causality="input" variability="continuous">
+      <Real unit="m" start="0.26842686277699995"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -170,6 +179,7 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="39" dependencies="19"/>
+      <Unknown index="41" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -189,6 +199,7 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="39"/>
+      <Unknown index="41"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,9 @@ pub enum Binding {
     HubVx,
     AxleExtrapolation,
     HubAzMid,
+    InitFromTire,
+    InitFz,
+    InitHubZ,
 }
 
 /// The units of the table.
@@ -196,5 +199,16 @@ pub fn variables() -> Vec<Variable<Binding>> {
     let hub_az_mid = "Hub acceleration predicted for the middle of the next step (hub.az + H/2 its rate, H the last \
                       step): to a road-mode tire's hub.az, which holds it over the step";
     t.push("hub.az_mid", Output, calculated("m/s2"), B::HubAzMid, hub_az_mid).dependencies = deps(&["axle.Fz"]);
+    // The start from the tire (last, so that the other value references stay as they were).
+    let text = "Road mode with init.equilibrium: place the hub at init.hub.z, the road-mode tire's start height \
+                under init.Fz (connect them to the tire's init.hub.z and init.Fz), instead of road.z + ring.r - \
+                tire.static_deflection";
+    t.push("init.from_tire", Parameter, Kind::Boolean { start: false }, B::InitFromTire, text);
+    let text = "The static axle force axle.Fz0, as an output (to a road-mode tire's init.Fz)";
+    t.push("init.Fz", Output, calculated("N"), B::InitFz, text);
+    let text = "init.from_tire: the hub height of the start (from the tire's init.hub.z); used only in \
+                Initialization Mode";
+    let start = real("m", defaults.radius - TIRE_STATIC_DEFLECTION_START);
+    t.push("init.hub.z", Input, start, B::InitHubZ, text);
     t.build()
 }

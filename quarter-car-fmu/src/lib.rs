@@ -19,9 +19,11 @@
 //! Road mode (`contact.mode` = 2, [`quarter_car::ContactModel::External`]): a road-mode tire
 //! carries the road; this FMU has no contact (`contact.Fz` = `contact.penetration` = 0), takes
 //! only `axle.Fz` and gives the tire `hub.x`, `hub.z`, `hub.vx`, `hub.vz`, `hub.az`. Its
-//! equilibrium start puts the hub at road.z(0) + `ring.r` - `tire.static_deflection` (a
-//! parameter: the road-mode tire settles its ring for the hub's height, so an input from it
-//! would close a loop in initialization).
+//! equilibrium start puts the hub at road.z(0) + `ring.r` - `tire.static_deflection`, or, with
+//! `init.from_tire`, at the input `init.hub.z`: the height at which the road-mode tire, given the
+//! car's static axle force through the output `init.Fz` (its `init.Fz`), carries it settled on its
+//! own road (its `init.hub.z`). The exchange flows car -> tire -> car once: no loop
+//! (docs/half-car.md, "Start on any road").
 //!
 //! `axle.extrapolation` = 1 ([`quarter_car::AxleForce::Extrapolated`]) extrapolates axle.Fz
 //! linearly from the values set at the last two communication points; until a new value is set
@@ -73,6 +75,8 @@ pub struct QuarterCarModel {
     init_equilibrium: bool,
     /// `tire.static_deflection` [m]: the road-mode equilibrium's tire deflection.
     tire_static_deflection: f64,
+    /// `init.from_tire` and `init.hub.z` [m]: in road mode the hub at the tire's start height.
+    from_tire: (bool, f64),
     /// The inputs as set; the car holds them over each step (axle.Fz: as `axle.extrapolation` says).
     inputs: Inputs,
     /// `axle.extrapolation`.
@@ -86,7 +90,7 @@ pub struct QuarterCarModel {
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
-pub type Settable = (QuarterCarParameters, bool, f64, Inputs, AxleForce, bool);
+pub type Settable = (QuarterCarParameters, bool, f64, (bool, f64), Inputs, AxleForce, bool);
 
 impl Default for QuarterCarModel {
     fn default() -> Self {
@@ -94,6 +98,7 @@ impl Default for QuarterCarModel {
             params: default_parameters(),
             init_equilibrium: true,
             tire_static_deflection: description::TIRE_STATIC_DEFLECTION_START,
+            from_tire: (false, default_parameters().radius - description::TIRE_STATIC_DEFLECTION_START),
             inputs: default_inputs(),
             axle_force: default_axle_force(),
             axle_fz_set: false,
@@ -132,11 +137,13 @@ const OVERFLOW: &str = "the value is too large to represent (an extreme paramete
 
 impl QuarterCarModel {
     /// The tire's static contact.w the equilibrium start uses: the input `contact.w` with the
-    /// point contact, minus `tire.static_deflection` in road mode.
-    fn equilibrium_contact_w(&self) -> f64 {
-        match self.params.contact {
-            ContactModel::Point => self.inputs.contact_w,
-            ContactModel::External => -self.tire_static_deflection,
+    /// point contact; in road mode minus `tire.static_deflection`, or with `init.from_tire` what
+    /// puts the hub at `init.hub.z` (hub.z = road.z + ring.r + contact.w).
+    fn equilibrium_contact_w(&self, car: &QuarterCar) -> f64 {
+        match (self.params.contact, self.from_tire) {
+            (ContactModel::Point, _) => self.inputs.contact_w,
+            (ContactModel::External, (true, hub_z)) => hub_z - car.outputs().road_z - self.params.radius,
+            (ContactModel::External, (false, _)) => -self.tire_static_deflection,
         }
     }
 
@@ -158,7 +165,7 @@ impl QuarterCarModel {
                     p.body_mass, p.hub_mass, p.ring_mass, p.gravity
                 ));
             }
-            let w = self.equilibrium_contact_w();
+            let w = self.equilibrium_contact_w(&car);
             car.place_at_equilibrium(w).map_err(|e| format!("init.equilibrium = true: {e}"))?;
         } else {
             car.set_inputs(self.inputs).map_err(|e| e.to_string())?;
@@ -247,6 +254,9 @@ impl FmuModel for QuarterCarModel {
         let how = match (self.init_equilibrium, self.params.contact) {
             (false, _) => "unloaded".to_string(),
             (true, ContactModel::Point) => "at equilibrium for the input contact.w".to_string(),
+            (true, ContactModel::External) if self.from_tire.0 => {
+                format!("in road mode at equilibrium on the tire's start height init.hub.z = {}", self.from_tire.1)
+            }
             (true, ContactModel::External) => {
                 format!("in road mode at equilibrium for tire.static_deflection = {}", self.tire_static_deflection)
             }
@@ -308,6 +318,8 @@ impl FmuModel for QuarterCarModel {
                 Binding::HubX => o.hub_x,
                 Binding::HubVx => o.hub_vx,
                 Binding::TireStaticDeflection => self.tire_static_deflection,
+                Binding::InitFz => p.static_axle_force(),
+                Binding::InitHubZ => self.from_tire.1,
                 binding => {
                     let mut p = *p;
                     match parameter_field(&mut p, binding) {
@@ -334,13 +346,21 @@ impl FmuModel for QuarterCarModel {
     }
 
     fn get_boolean(&self, var: &Variable<Binding>) -> Option<bool> {
-        (var.binding == Binding::InitEquilibrium).then_some(self.init_equilibrium)
+        match var.binding {
+            Binding::InitEquilibrium => Some(self.init_equilibrium),
+            Binding::InitFromTire => Some(self.from_tire.0),
+            _ => None,
+        }
     }
 
     fn set_real(&mut self, var: &Variable<Binding>, value: f64) -> Result<(), String> {
         if let Some(field) = self.input_field(var.binding) {
             *field = value;
             self.axle_fz_set |= var.binding == Binding::AxleFz;
+            return Ok(());
+        }
+        if var.binding == Binding::InitHubZ {
+            self.from_tire.1 = value;
             return Ok(());
         }
         if var.binding == Binding::TireStaticDeflection {
@@ -373,6 +393,7 @@ impl FmuModel for QuarterCarModel {
     fn set_boolean(&mut self, var: &Variable<Binding>, value: bool) -> Result<(), String> {
         match var.binding {
             Binding::InitEquilibrium => self.init_equilibrium = value,
+            Binding::InitFromTire => self.from_tire.0 = value,
             _ => return Err(var.not_of_type("Boolean")),
         }
         Ok(())
@@ -380,7 +401,15 @@ impl FmuModel for QuarterCarModel {
 
     /// The inputs and init.equilibrium take every value the kit accepts.
     fn may_refuse(var: &Variable<Binding>) -> bool {
-        !matches!(var.binding, Binding::AxleFz | Binding::ContactW | Binding::ContactDw | Binding::InitEquilibrium)
+        !matches!(
+            var.binding,
+            Binding::AxleFz
+                | Binding::ContactW
+                | Binding::ContactDw
+                | Binding::InitEquilibrium
+                | Binding::InitFromTire
+                | Binding::InitHubZ
+        )
     }
 
     fn save_settable(&self) -> Settable {
@@ -388,6 +417,7 @@ impl FmuModel for QuarterCarModel {
             self.params,
             self.init_equilibrium,
             self.tire_static_deflection,
+            self.from_tire,
             self.inputs,
             self.axle_force,
             self.axle_fz_set,
@@ -399,6 +429,7 @@ impl FmuModel for QuarterCarModel {
             self.params,
             self.init_equilibrium,
             self.tire_static_deflection,
+            self.from_tire,
             self.inputs,
             self.axle_force,
             self.axle_fz_set,
@@ -515,6 +546,10 @@ pub struct Payload {
     contact_dw: f64,
     start_time: f64,
     car: Option<SavedCar>,
+    #[serde(default)]
+    init_from_tire: bool,
+    #[serde(default)]
+    init_hub_z: f64,
 }
 
 impl Payload {
@@ -545,6 +580,8 @@ impl Payload {
             contact_dw: m.inputs.contact_dw,
             start_time: m.start_time,
             car,
+            init_from_tire: m.from_tire.0,
+            init_hub_z: m.from_tire.1,
         }
     }
 
@@ -552,7 +589,10 @@ impl Payload {
     fn restore(self, state: FmiState) -> Result<QuarterCarModel, String> {
         let params = self.params.parameters().map_err(|e| format!("serialized state has an invalid parameter: {e}"))?;
         let inputs = Inputs { axle_fz: self.axle_fz, contact_w: self.contact_w, contact_dw: self.contact_dw };
-        if !(inputs.named().iter().all(|(_, v)| v.is_finite()) && self.start_time.is_finite()) {
+        if !(inputs.named().iter().all(|(_, v)| v.is_finite())
+            && self.start_time.is_finite()
+            && self.init_hub_z.is_finite())
+        {
             return Err("serialized state holds a non-finite value".into());
         }
         check_static_deflection(self.tire_static_deflection).map_err(|e| format!("serialized state: {e}"))?;
@@ -587,6 +627,7 @@ impl Payload {
             params,
             init_equilibrium: self.init_equilibrium,
             tire_static_deflection: self.tire_static_deflection,
+            from_tire: (self.init_from_tire, self.init_hub_z),
             inputs,
             axle_force,
             axle_fz_set: self.axle_fz_set,

@@ -197,3 +197,39 @@ fn extrapolated_axle_force_follows_its_ramp_until_set_and_survives_a_state() {
     assert_eq!(get(&restored, "hub.az_mid"), get(&m, "hub.az_mid"));
     assert_eq!(restored.get_integer(&var("axle.extrapolation")), Some(1));
 }
+
+#[test]
+fn from_the_tire_the_hub_stands_at_the_tires_start_height_and_holds_still() {
+    // Road mode on the 10 mm step (the car's road 10 mm up where the hub stands), a body 30 %
+    // heavier: with init.from_tire the hub is where the tire says (init.hub.z), whatever the car's
+    // road and tire.static_deflection, the car is at rest there, and init.Fz is its static axle
+    // force for the tire's init.Fz.
+    let mut m = instantiate();
+    m.set_integer(&var("contact.mode"), 2).unwrap();
+    m.set_integer(&var("road.profile"), 1).unwrap();
+    set(&mut m, "road.start", -0.5).unwrap();
+    set(&mut m, "body.m", 1.3 * QuarterCarParameters::default().body_mass).unwrap();
+    assert_eq!(m.get_boolean(&var("init.from_tire")), Some(false));
+    m.set_boolean(&var("init.from_tire"), true).unwrap();
+    m.setup_experiment(0.0, None).unwrap();
+    m.enter_initialization(&log()).unwrap();
+    assert_eq!(get(&m, "init.Fz"), get(&m, "axle.Fz0"));
+    let height = 0.2913;
+    set(&mut m, "init.hub.z", height).unwrap();
+    // hub.z = road.z + ring.r + contact.w: rounding of 0.3 m, 1e-16.
+    assert!((get(&m, "hub.z") - height).abs() < 1e-15, "{}", get(&m, "hub.z"));
+    let fz0 = get(&m, "axle.Fz0");
+    set(&mut m, "axle.Fz", fz0).unwrap();
+    m.exit_initialization(&log()).unwrap();
+    for k in 0..1000 {
+        set(&mut m, "axle.Fz", fz0).unwrap();
+        m.do_step(k as f64 * 1e-3, 1e-3, &log()).unwrap();
+    }
+    // One second on the static force: rounding only (1e-12 m, 1e-10 m/s^2).
+    assert!((get(&m, "hub.z") - height).abs() < 1e-12, "{}", get(&m, "hub.z"));
+    assert!(get(&m, "body.az").abs() < 1e-10, "{}", get(&m, "body.az"));
+    // A saved state keeps the start from the tire.
+    let bytes = snapshot::serialize(FmiState::StepComplete, &m, quarter_car_fmu::guid()).unwrap();
+    let (_, restored) = snapshot::deserialize(&bytes, quarter_car_fmu::guid(), &instantiate()).unwrap();
+    assert_eq!((restored.get_boolean(&var("init.from_tire")), get(&restored, "init.hub.z")), (Some(true), height));
+}
