@@ -64,10 +64,11 @@ TIRE = road_tire_description()
 CAR = half_car_description()
 GRAVITY = TIRE.start("gravity")
 
-# The road tire's static deflections under the car's static axle forces (3598.32 N and 2895.27 N
-# for the defaults), measured with the tire FMU: the settled axle.Fz at ring.r - deflection is
-# the axle force to 1e-8 N. (The car's own start values, 10.56 / 8.54 mm, are point-load
-# estimates; the road tire's patch is softer.)
+# The standing road tire's static deflections under the car's static axle forces (3598.32 N and
+# 2895.27 N for the defaults), measured with the tire FMU: the settled axle.Fz at ring.r -
+# deflection is the axle force to 1e-8 N. The study's master places the car on these (the car's
+# own start values are the same tire's rolling at 20 m/s, 17.889 / 15.325 mm; the system files
+# use neither: init.from_tires).
 STATIC_DEFLECTION = {"front": 0.01789336055602892, "rear": 0.015327824362155783}
 
 HUB_SIGNALS = ("hub.x", "hub.z", "hub.vx", "hub.vz", "hub.ax", "hub.az")  # the tire's hub inputs

@@ -253,7 +253,8 @@ def run(setup: RideSetup, components: dict, record_inputs: bool = False, car_out
         car.call("fmi2ExitInitializationMode", car.slave.exitInitializationMode)
         tire_in = list(TIRE_INPUTS)
         init_inputs: dict[str, list[float]] = {}
-        extrapolation = components["car"][1].get("axle.extrapolation", ("Integer", 0))[1]
+        # Not set: the car's default (1, extrapolated).
+        extrapolation = components["car"][1].get("axle.extrapolation", ("Integer", car.u.start["axle.extrapolation"]))[1]
         hub_names = hub_outputs(int(extrapolation))
         car_out = {a: car.refs([f"{a}.{s}" for s in hub_names] + [f"{a}.wheel.omega"]) for a in AXLES}
         for a in AXLES:
