@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from road-tire-fmu/src/description.rs by fmu-build (option write-generated); do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{968cdf71-685c-5a4f-bc5b-34d481f82071}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RefTireRoad" guid="{c9256c70-67e6-5075-98fd-5c2562991306}" description="The REF tire of Wei, Nasdala and Rothert (2009) on a road: wheel-centre motion and a road file in, the hub wrench out, with a flexible-ring contact patch" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ref-tire fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ref_tire_road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -54,7 +54,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Lifecycle: instantiation, road file, initialization, reset"/>
-    <Category name="logStatusWarning" description="Warnings, such as a hub driven far into the road"/>
+    <Category name="logStatusWarning" description="Warnings, such as a hub driven far into the road or a supercritical speed"/>
     <Category name="logStatusError" description="Errors: refused calls, bad input, bad road files, corrupted states"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
@@ -431,6 +431,15 @@
     <ScalarVariable name="wheel.angle" valueReference="123" description="Free spin: the rim&apos;s angle from the start, positive rolling forward" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <ScalarVariable name="omega_critical" valueReference="124" description="Critical speed of Eq. 39; above it the damped response grows (the FMU warns once)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.Fz" valueReference="125" description="With init.equilibrium: the axle.Fz to stand under at the start (from the vehicle&apos;s static axle force); the start hub height is then the one at which the settled tire carries it, not hub.z. 0 = start at hub.z. Used only in Initialization Mode" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="init.hub.z" valueReference="126" description="The start&apos;s hub height: where the settled tire carries init.Fz, or hub.z as set at initialization when init.Fz = 0 (to the vehicle&apos;s hub height of its start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -520,6 +529,7 @@
       <Unknown index="118" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="30"/>
@@ -608,6 +618,8 @@
       <Unknown index="118"/>
       <Unknown index="123"/>
       <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

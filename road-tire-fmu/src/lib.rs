@@ -105,6 +105,10 @@ pub struct RoadTireModel {
     /// step's size: what the next step's set positions are checked against.
     last_step: Option<(HubMotion, f64)>,
     warned_jump: bool,
+    /// `init.Fz`: the axle load of the start [N]; 0 = start at hub.z.
+    init_load: f64,
+    /// `init.hub.z` once initialized: the hub height of the start.
+    start_hub_z: f64,
 }
 
 /// What fmi2SetXxx changes, saved so that a refused call keeps none of it.
@@ -123,6 +127,7 @@ pub struct Settable {
     derivatives: [Option<f64>; 4],
     hub: Option<(HubMotion, f64)>,
     wheel: Option<(f64, f64)>,
+    init_load: f64,
 }
 
 const OVERFLOW: &str = "the value is too large to represent (an extreme parameter or input); restore an earlier FMU \
@@ -181,6 +186,8 @@ impl RoadTireModel {
             warned_travel: false,
             last_step: None,
             warned_jump: false,
+            init_load: 0.0,
+            start_hub_z: ring.radius,
         }
     }
 
@@ -239,7 +246,10 @@ impl RoadTireModel {
         tire.set_omega(omega).map_err(|e| e.to_string())?;
         tire.set_wheel_torques(self.pending_wheel.0, self.pending_wheel.1).map_err(|e| e.to_string())?;
         tire.set_time(self.start_time);
-        if self.init_equilibrium {
+        if self.init_equilibrium && self.init_load > 0.0 {
+            tire.settle_under_load(self.init_load, |t| t.ring().ring().axle_load().fz)
+                .map_err(|e| format!("init.equilibrium = true, init.Fz = {}: {e}", self.init_load))?;
+        } else if self.init_equilibrium {
             tire.settle().map_err(|e| format!("init.equilibrium = true: {e}"))?;
         }
         Ok(tire)
@@ -260,6 +270,7 @@ impl RoadTireModel {
             derivatives: self.derivatives,
             hub: self.tire.as_ref().map(|t| (*t.hub(), t.omega())),
             wheel: self.tire.as_ref().map(|t| (t.wheel().torque, t.wheel().brake)),
+            init_load: self.init_load,
         }
     }
 
@@ -308,6 +319,8 @@ impl RoadTireModel {
             Binding::ContactLength => patch.length,
             Binding::ContactPenetration => patch.penetration,
             Binding::RoadZ => tire.road_height(),
+            Binding::InitHubZ if self.tire.is_some() => self.start_hub_z,
+            Binding::InitHubZ => tire.hub().z,
             Binding::RingW(k) => tire.ring().ring().radial_displacement_at(TAU * k as f64 / PROFILE_POINTS as f64),
             Binding::ContactSliding => patch.sliding,
             Binding::SlipKappa => patch.slip,
@@ -495,7 +508,9 @@ impl FmuModel for RoadTireModel {
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> CallResult {
-        self.tire = Some(self.build_tire()?);
+        let tire = self.build_tire()?;
+        self.start_hub_z = tire.hub().z;
+        self.tire = Some(tire);
         let road = if self.road_file.is_empty() { "a flat road".to_owned() } else { format!("\"{}\"", self.road_file) };
         let how = if self.init_equilibrium { "settled" } else { "at rest" };
         log.log(OK, &format!("initialized on {road}, the ring {how}"));
@@ -577,6 +592,7 @@ impl FmuModel for RoadTireModel {
                     *value = self.omega_critical();
                     continue;
                 }
+                Binding::InitLoad => self.init_load,
                 b => match (hub_field(&mut hub, b), tire) {
                     (Some(field), _) => *field,
                     (None, Some(tire)) if var.causality == fmu_kit::Causality::Output => self.output(tire, b),
@@ -626,6 +642,13 @@ impl FmuModel for RoadTireModel {
                     Ok(())
                 }
             },
+            Binding::InitLoad if !ref_ring::Range::NonNegative.allows(value) => Err(format!(
+                "init.Fz = {value} is out of range: it must be finite and >= 0 (0: start at hub.z); the value was not set"
+            )),
+            Binding::InitLoad => {
+                self.init_load = value;
+                Ok(())
+            }
             Binding::Ring(p) => self.set_ring_parameter(p, value),
             Binding::Gravity if !ref_ring::Range::NonNegative.allows(value) => {
                 Err(format!("gravity = {value} is out of range: it must be finite and >= 0; the value was not set"))
@@ -743,9 +766,9 @@ impl FmuModel for RoadTireModel {
 
     /// The inputs (hub.*, omega and wheel.torque) refuse only values that are not finite, which the
     /// kit refuses before: a set of inputs needs no saved copy (no allocation on the step path).
-    /// wheel.brake refuses negative values too.
+    /// wheel.brake and init.Fz refuse negative values too.
     fn may_refuse(var: &RoadVariable) -> bool {
-        var.causality != fmu_kit::Causality::Input || var.binding == Binding::WheelBrake
+        var.causality != fmu_kit::Causality::Input || matches!(var.binding, Binding::WheelBrake | Binding::InitLoad)
     }
 
     fn save_settable(&self) -> Settable {
@@ -758,6 +781,7 @@ impl FmuModel for RoadTireModel {
         (self.road_file, self.road_v, self.road, self.pending, self.derivatives) =
             (s.road_file, s.road_v, s.road, s.pending, s.derivatives);
         self.pending_wheel = s.pending_wheel;
+        self.init_load = s.init_load;
         if let (Some(tire), Some((hub, omega))) = (self.tire.as_mut(), s.hub) {
             // Both were accepted by this tire before.
             let _ = tire.set_hub(hub);
@@ -817,6 +841,10 @@ pub struct Payload {
     #[serde(default)]
     warned_jump: bool,
     tire: Option<SavedTire>,
+    #[serde(default)]
+    init_load: f64,
+    #[serde(default)]
+    start_hub_z: f64,
 }
 
 impl Payload {
@@ -846,6 +874,8 @@ impl Payload {
             last_step: m.last_step,
             warned_jump: m.warned_jump,
             tire,
+            init_load: m.init_load,
+            start_hub_z: m.start_hub_z,
         }
     }
 
@@ -866,7 +896,10 @@ impl Payload {
                 hub.named().iter().all(|(_, v)| v.is_finite()) && step > 0.0 && step.is_finite()
             })
             && self.start_time.is_finite()
-            && self.road_v.is_finite();
+            && self.road_v.is_finite()
+            && self.start_hub_z.is_finite()
+            && self.init_load.is_finite()
+            && self.init_load >= 0.0;
         if !finite {
             return Err("serialized state holds a non-finite value".into());
         }
@@ -891,6 +924,8 @@ impl Payload {
             warned_travel: self.warned_travel,
             last_step: self.last_step,
             warned_jump: self.warned_jump,
+            init_load: self.init_load,
+            start_hub_z: self.start_hub_z,
         };
         if let Some(saved) = self.tire {
             let mut ring = RingTire::new(model.ring, model.propagator).map_err(|e| format!("serialized state: {e}"))?;

@@ -17,10 +17,12 @@ pub mod ring_api;
 pub mod road_surface;
 pub mod shear;
 pub mod solve;
+pub mod statics;
 pub mod tire;
 
 pub use geometry::{FlatRoad, HubMotion, PointGeometry, RoundedEdges, Surface, point_geometry};
 pub use params::{ContactParameter, ContactParameterError, ContactParameters, ShearParameters, WheelParameters};
 pub use ring_api::RingPatch;
 pub use road_surface::RoadSurface;
+pub use statics::SettleUnderLoadError;
 pub use tire::{Influence, PatchOutputs, PatchRing, RoadTire, RoadTireError, WheelState, slip};

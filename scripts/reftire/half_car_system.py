@@ -16,15 +16,18 @@ read the same road file (`road.file`; empty = the flat road, as committed: the c
 rest, a check of the start). The files are written by scripts/reftire/system.py, as the quarter
 car's (scripts/cosim_system.py).
 
-The start is the static equilibrium on a flat road at height 0: the car places itself on the
-tires' static deflections (front/rear.tire.static_deflection), and each tire settles its ring
-under the hub height it starts at (init.equilibrium). The deflections are the road tire's, not the
-half car's point-load estimates: the hub height at which the settled tire's axle.Fz equals the
-car's static axle force (front/rear.axle.Fz0), solved with the tire FMU (`static_deflection` in
-reftire.ride; tests/python/test_ride.py checks the constants below against it). The
-tires' input start values are the car's outputs at that equilibrium (hub.x = body.a and -body.b,
-hub.z = ring.r - deflection, hub.vx = speed, omega = speed / ring.r), so the tires settle at the
-right height whatever the master propagates during initialization.
+The start, in the system files, is the initialization exchange (docs/half-car.md, "Start on any
+road"): the car's init.from_tires; its front/rear.init.Fz (the static axle forces) go to the
+tires' init.Fz, each tire settles on its own road at the hub height where it carries that force,
+and its init.hub.z goes back to the car's front/rear.init.hub.z. No deflection, road height or
+hub height is set: any road (set both tires' road.file), any tire or car parameters. The tires'
+input start values hub.x = body.a and -body.b, hub.vx = speed and omega = speed / ring.r are the
+car's outputs (the geometry and the speed).
+
+The study's fmpy master (reftire.ride) uses components(from_tires=False): the car placed on the
+road tire's static deflections (front/rear.tire.static_deflection, solved with the tire FMU by
+`static_deflection` in reftire.ride; tests/python/test_ride.py checks STATIC_DEFLECTION against
+it) on a road that starts at height 0, the tires' hub.z at ring.r - deflection.
 
 `components(...)` gives the same description for another speed, road or tire: the ride study
 (reftire.ride_study) runs every point of its grid from it. scripts/half_car_system.py is the command.
@@ -61,10 +64,11 @@ TIRE = road_tire_description()
 CAR = half_car_description()
 GRAVITY = TIRE.start("gravity")
 
-# The road tire's static deflections under the car's static axle forces (3598.32 N and 2895.27 N
-# for the defaults), measured with the tire FMU: the settled axle.Fz at ring.r - deflection is
-# the axle force to 1e-8 N. (The car's own start values, 10.56 / 8.54 mm, are point-load
-# estimates; the road tire's patch is softer.)
+# The standing road tire's static deflections under the car's static axle forces (3598.32 N and
+# 2895.27 N for the defaults), measured with the tire FMU: the settled axle.Fz at ring.r -
+# deflection is the axle force to 1e-8 N. The study's master places the car on these (the car's
+# own start values are the same tire's rolling at 20 m/s, 17.889 / 15.325 mm; the system files
+# use neither: init.from_tires).
 STATIC_DEFLECTION = {"front": 0.01789336055602892, "rear": 0.015327824362155783}
 
 HUB_SIGNALS = ("hub.x", "hub.z", "hub.vx", "hub.vz", "hub.ax", "hub.az")  # the tire's hub inputs
@@ -82,11 +86,16 @@ def components(
     deflection: dict[str, float] | None = None,
     tire: dict[str, tuple[str, object]] | None = None,
     extrapolation: int = EXTRAPOLATION,
+    from_tires: bool = False,
 ) -> Components:
     """The system's components for a speed [m/s], a road file (both tires; "" = flat), the static
     deflections [m] of the tire (default: STATIC_DEFLECTION), tire parameters {name: (type,
     value)} beyond the FMU's defaults (a parameter file's) and the car's axle.extrapolation (0: the
-    axle forces held, and a master gives the tires the plain hub.az; reftire.ride.hub_outputs)."""
+    axle forces held, and a master gives the tires the plain hub.az; reftire.ride.hub_outputs).
+    from_tires: the start from the initialization exchange (the system files): the car's
+    init.from_tires, each tire settling under the car's static axle force (init.Fz) and the car
+    taking its start height (init.hub.z); no deflection or road height is set, and `deflection`
+    is not used. Without it (the study's fmpy master), the car places itself on `deflection`."""
     deflection = STATIC_DEFLECTION if deflection is None else deflection
     tire = dict(tire or {})
     start = {n: (tire[n][1] if n in tire else TIRE.start(n)) for n in ("ring.r", "ring.rho", "ring.A")}
@@ -99,9 +108,12 @@ def components(
         "init.equilibrium": ("Boolean", True),
         "axle.extrapolation": ("Integer", int(extrapolation)),
     }
-    for axle in AXLES:
-        car[f"{axle}.tire.static_deflection"] = ("Real", float(deflection[axle]))
-        car[f"{axle}.road.z0"] = ("Real", 0.0)
+    if from_tires:
+        car["init.from_tires"] = ("Boolean", True)
+    else:
+        for axle in AXLES:
+            car[f"{axle}.tire.static_deflection"] = ("Real", float(deflection[axle]))
+            car[f"{axle}.road.z0"] = ("Real", 0.0)
     out: Components = {"car": (CAR_FMU, car)}
     hub_x = {"front": CAR.start("body.a"), "rear": -CAR.start("body.b")}
     for axle in AXLES:
@@ -113,11 +125,12 @@ def components(
                 "road.file": ("String", road_file),
                 # Input start values: the car's outputs at its equilibrium.
                 "hub.x": ("Real", float(hub_x[axle])),
-                "hub.z": ("Real", r - float(deflection[axle])),
                 "hub.vx": ("Real", float(speed)),
                 "omega": ("Real", float(speed) / r),
             }
         )
+        if not from_tires:
+            values["hub.z"] = ("Real", r - float(deflection[axle]))
         out[axle] = (TIRE_FMU, values)
     return out
 
@@ -127,6 +140,11 @@ CAR_HUB_OUTPUTS = dict(zip(HUB_SIGNALS, ride.hub_outputs(EXTRAPOLATION)))
 CONNECTIONS = [(("car", f"{axle}.{CAR_HUB_OUTPUTS[s]}"), (axle, s)) for axle in AXLES for s in HUB_SIGNALS]
 CONNECTIONS += [(("car", f"{axle}.wheel.omega"), (axle, "omega")) for axle in AXLES]
 CONNECTIONS += [((axle, "axle.Fz"), ("car", f"{axle}.axle.Fz")) for axle in AXLES]
+# The initialization exchange: each tire settles under the car's static axle force and the car
+# takes the height it settled at (docs/half-car.md, "Start on any road").
+INIT_CONNECTIONS = [(("car", f"{axle}.init.Fz"), (axle, "init.Fz")) for axle in AXLES]
+INIT_CONNECTIONS += [((axle, "init.hub.z"), ("car", f"{axle}.init.hub.z")) for axle in AXLES]
+CONNECTIONS += INIT_CONNECTIONS
 
 EXTRA_OUTPUTS = {
     "car": ["front.hub.az", "rear.hub.az", "seat.az", "body.z", "body.az", "body.pitch", "body.pitch_acceleration", "front.suspension.F",
@@ -141,7 +159,7 @@ def system(comps: Components | None = None) -> System:
         name="half-car",
         description="Half car (pitch plane) on two road-mode REF tires, one FMU, two instances",
         generator="scripts/half_car_system.py",
-        components=components() if comps is None else comps,
+        components=components(from_tires=True) if comps is None else comps,
         connections=CONNECTIONS,
         extra_outputs=EXTRA_OUTPUTS,
         descriptions={"car": half_car_description, "front": road_tire_description, "rear": road_tire_description},
