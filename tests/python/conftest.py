@@ -41,6 +41,16 @@ def fmu_path() -> Path:
 
 
 @pytest.fixture(scope="session")
+def road_fmu() -> Path:
+    """target/fmu/ref_tire_road.fmu, built if missing."""
+    path = ROOT / "target" / "fmu" / "ref_tire_road.fmu"
+    if not path.exists():
+        subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--model", "ref-tire-road"],
+                       cwd=ROOT, check=True)
+    return path
+
+
+@pytest.fixture(scope="session")
 def reference_bin() -> Path:
     if not REFERENCE.exists():
         subprocess.run(["cargo", "build", "--release", "-q", "--example", "reference"], cwd=ROOT, check=True)

@@ -8,28 +8,12 @@ import dataclasses
 import io
 import os
 import shutil
-import subprocess
 import time
 import zipfile
-
-import pytest
 
 import cosim_system as cs
 from conftest import ROOT
 from reftire.system import ZIP_TIME
-
-ROAD_FMU = ROOT / "target" / "fmu" / "ref_tire_road.fmu"
-
-
-@pytest.fixture(scope="module")
-def road_fmu():
-    if not ROAD_FMU.exists():
-        subprocess.run(
-            ["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--model", "ref-tire-road"],
-            cwd=ROOT,
-            check=True,
-        )
-    return ROAD_FMU
 
 
 def cleat_copy(directory, mtime: float):

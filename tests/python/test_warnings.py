@@ -11,20 +11,6 @@ import pytest
 
 from conftest import ROOT
 
-FMU_DIR = ROOT / "target" / "fmu"
-ROAD_FMU = FMU_DIR / "ref_tire_road.fmu"
-
-
-def road_fmu() -> Path:
-    if not ROAD_FMU.exists():
-        subprocess.run(
-            ["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--model", "ref-tire-road"],
-            cwd=ROOT,
-            check=True,
-        )
-    return ROAD_FMU
-
-
 def fmpy_simulate(fmu: Path, *args: str, tmp_path: Path) -> str:
     """stdout and stderr of `fmpy simulate FMU ARGS` as a user types it (no --debug-logging)."""
     proc = subprocess.run(
@@ -47,37 +33,37 @@ def test_supercritical_ref_tire_warns_without_debug_logging(fmu_path, tmp_path):
     assert "omega = 600 rad/s exceeds omega_critical = 504.7" in found[0], found
 
 
-def test_supercritical_road_tire_warns_without_debug_logging(tmp_path):
+def test_supercritical_road_tire_warns_without_debug_logging(road_fmu, tmp_path):
     # The hub at rest under 15 mm of deflection on a flat road, spinning above Eq. 39.
-    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "omega", "600", "--stop-time", "0.01",
+    out = fmpy_simulate(road_fmu, "--start-values", "hub.z", "0.27", "omega", "600", "--stop-time", "0.01",
                         tmp_path=tmp_path)
     found = warnings(out)
     assert len(found) == 1, out
     assert "omega = 600 rad/s exceeds omega_critical = 504.7" in found[0], found
 
 
-def test_a_hub_jumping_a_plank_in_one_substep_warns_without_debug_logging(tmp_path):
+def test_a_hub_jumping_a_plank_in_one_substep_warns_without_debug_logging(road_fmu, tmp_path):
     # 30 m/s with substeps of 1 ms: 30 mm a substep, more than the 11.4 mm between the contact
     # points, and than the 20 mm plank of roads/plank.rdf.
     starts = ["road.file", str(ROOT / "roads" / "plank.rdf"), "hub.x", "0.7", "hub.z", "0.266", "hub.vx", "30",
               "omega", str(30 / 0.266), "contact.h", "1e-3"]
-    out = fmpy_simulate(road_fmu(), "--start-values", *starts, "--stop-time", "0.03", tmp_path=tmp_path)
+    out = fmpy_simulate(road_fmu, "--start-values", *starts, "--stop-time", "0.03", tmp_path=tmp_path)
     found = warnings(out)
     assert len(found) == 1, out
     assert "the hub travels 0.03 m along the road in one substep" in found[0], found
 
 
-def test_a_hub_driven_from_a_table_against_its_velocity_warns_without_debug_logging(tmp_path):
+def test_a_hub_driven_from_a_table_against_its_velocity_warns_without_debug_logging(road_fmu, tmp_path):
     # hub.x from a table at 5 m/s, hub.vx left at 0: the hub jumps 5 mm a step.
     table = tmp_path / "travel.csv"
     table.write_text("time,hub.x\n0,0\n0.1,0.5\n")
-    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "--input-file", str(table), "--stop-time",
+    out = fmpy_simulate(road_fmu, "--start-values", "hub.z", "0.27", "--input-file", str(table), "--stop-time",
                         "0.02", tmp_path=tmp_path)
     found = warnings(out)
     assert len(found) == 1, out
     assert "hub.x was set to move at 5" in found[0] and "hub.vx says 0 m/s: the hub jumps" in found[0], found
     # The same table with its velocity is quiet.
-    out = fmpy_simulate(road_fmu(), "--start-values", "hub.z", "0.27", "hub.vx", "5", "--input-file", str(table),
+    out = fmpy_simulate(road_fmu, "--start-values", "hub.z", "0.27", "hub.vx", "5", "--input-file", str(table),
                         "--stop-time", "0.02", tmp_path=tmp_path)
     assert not warnings(out), out
 
