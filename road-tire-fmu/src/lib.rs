@@ -334,7 +334,8 @@ impl RoadTireModel {
     /// Whether the lower arc of the ring around hub.x reaches beyond an OpenCRG road's grid,
     /// where its border mode decides the height.
     fn outside_the_grid(&self, hub_x: f64) -> bool {
-        let Some((first, last)) = self.road.road().track().and(self.road.road().extent()) else { return false };
+        // Once a step: the grid's range is read without allocating (not Road::extent).
+        let Some((first, last)) = self.road.road().grid_extent() else { return false };
         let reach = self.ring.radius * self.contact.arc.sin();
         hub_x - reach < first || hub_x + reach > last
     }
@@ -342,7 +343,7 @@ impl RoadTireModel {
     #[cold]
     fn warn_outside(&mut self, log: &Logger, hub_x: f64) -> fmi_sys::fmi2::fmi2Status {
         self.warned_outside = true;
-        let (first, last) = self.road.road().extent().unwrap_or_default();
+        let (first, last) = self.road.road().grid_extent().unwrap_or_default();
         log.log(
             WARNING,
             &format!(

@@ -27,9 +27,13 @@ impl Conformance for RoadTire {
     }
 
     /// Extreme but legal parameters or inputs: a value too large for a double is refused, and
-    /// so is a start that cannot settle (no damping, or above the critical speed).
+    /// so is a start that cannot settle (no damping, above the critical speed, no hub height
+    /// that carries init.Fz, or a ring without static stiffness).
     fn output_refusal_expected(message: &str) -> bool {
-        message.contains("too large to represent") || message.contains("init.equilibrium = true:")
+        message.contains("too large to represent")
+            || message.contains("init.equilibrium = true:")
+            || message.contains("init.equilibrium = true, init.Fz = ")
+            || message.contains("has no static stiffness")
     }
 
     /// A step of 1 s takes 4000 contact substeps: runs of 64 such steps would take most of the

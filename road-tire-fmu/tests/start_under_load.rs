@@ -11,15 +11,20 @@ const RADIUS: f64 = 0.285;
 const LOAD: f64 = 3598.3161543973474;
 
 /// A rough road that starts 27.6 mm above the datum: a 4 mm sine of 0.7 m on it, every 5 cm.
+/// Written once, for every test of this file (they run in parallel).
 fn rough_road() -> String {
-    let path = std::env::temp_dir().join(format!("ref_tire_start_under_load_{}.csv", std::process::id()));
-    let mut text = String::from("x,z\n");
-    for k in 0..=200 {
-        let x = -5.0 + 0.05 * k as f64;
-        text += &format!("{x},{}\n", 0.0276 + 0.004 * (std::f64::consts::TAU * x / 0.7).sin());
-    }
-    std::fs::write(&path, text).unwrap();
-    path.display().to_string()
+    static PATH: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    PATH.get_or_init(|| {
+        let path = std::env::temp_dir().join(format!("ref_tire_start_under_load_{}.csv", std::process::id()));
+        let mut text = String::from("x,z\n");
+        for k in 0..=200 {
+            let x = -5.0 + 0.05 * k as f64;
+            text += &format!("{x},{}\n", 0.0276 + 0.004 * (std::f64::consts::TAU * x / 0.7).sin());
+        }
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    })
+    .clone()
 }
 
 /// An instance on the rough road, rolling at 20 m/s with its hub at x = 1.2 m and hub.z far off.

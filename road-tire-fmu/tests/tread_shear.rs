@@ -90,7 +90,12 @@ fn an_fmu_state_carries_the_bristles() {
 fn the_slip_is_zero_at_standstill() {
     let fmu = rolling(Some(true), 3.0);
     assert_eq!(fmu.set_real("hub.vx", 0.05), OK);
-    roll(&fmu, 0, 5);
+    // The hub crawls at its hub.vx (a position that disagrees with it would be warned of).
+    for k in 0..5 {
+        let t = k as f64 * 1e-3;
+        assert_eq!(fmu.set_real("hub.x", 0.05 * t), OK);
+        assert_eq!(fmu.do_step(t, 1e-3), OK, "{}", last_message());
+    }
     assert_eq!(fmu.get_real("slip.kappa"), 0.0);
 }
 

@@ -206,6 +206,14 @@ impl Road {
         }
     }
 
+    /// The u range of an OpenCRG road's grid [m], without allocating; `None` for a 2-D profile.
+    pub fn grid_extent(&self) -> Option<(f64, f64)> {
+        match &self.shape {
+            Shape::Crg(t) => Some(t.u_range()),
+            _ => None,
+        }
+    }
+
     /// The lateral position of an OpenCRG road's track [m]; `None` for a 2-D profile.
     pub fn track(&self) -> Option<f64> {
         match &self.shape {
