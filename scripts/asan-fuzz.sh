@@ -7,11 +7,11 @@
 # and two fifths for the road-mode tire
 # (road-tire-fmu/tests/conformance.rs, its road.file set to example and broken road files; its
 # sequences cost about 100 times the tire's), after the in-process FMI tests. Any invalid access
-# or leak fails the run.
+# or leak fails the run. `bash scripts/asan-fuzz.sh --build` only builds the test binaries.
 #
 # Stable Rust: RUSTC_BOOTSTRAP=1 lets it take -Zsanitizer=address; on x86_64 Linux neither nightly
 # nor -Zbuild-std is needed. --target keeps the flag off build scripts and proc macros. The build
-# (its own target directory) takes about 6 minutes from scratch on a 2-core machine.
+# has its own target directory (target/asan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export RUSTC_BOOTSTRAP=1
@@ -27,6 +27,18 @@ tire_seconds=$((seconds * 2 / 5))
 quarter_car_seconds=$((seconds / 10))
 half_car_seconds=$((seconds / 10))
 road_seconds=$((seconds - tire_seconds - quarter_car_seconds - half_car_seconds))
+# The test binaries, each built by the cargo call that runs it below (the same packages and
+# targets, so the same features). `--build` stops here: scripts/test.sh builds them while other
+# tests run.
+cargo test -q --no-run --target "$target" --test fmi_lifecycle --test reliability_bad_input \
+    --test reliability_concurrency --test fmi_conformance
+cargo test -q --no-run --target "$target" -p road-tire-fmu --test reliability_bad_input \
+    --test reliability_concurrency --test conformance
+cargo test -q --no-run --target "$target" -p half-car-fmu --test conformance
+cargo test -q --no-run --target "$target" -p quarter-car-fmu --test fmi_lifecycle
+if [ "${1:-}" = --build ]; then
+  exit 0
+fi
 # The in-process FMI tests first (the suites but their fuzz tests, bad input in every state and
 # road files, threads): about 15 s for the tire, 10 s for the road tire.
 cargo test -q --target "$target" --test fmi_lifecycle --test reliability_bad_input --test reliability_concurrency \

@@ -39,6 +39,30 @@ python_tests() {
   .venv/bin/python -m pytest -q -n 2 tests/python
 }
 
+# background NAME COMMAND...: starts the command while the next phases run, its output in
+# target/test-logs/NAME.log; `finish NAME` waits for it, prints that log and its time, and fails
+# as the command did. The tests leave cores idle (single-threaded tests, waits on subprocesses):
+# the AddressSanitizer build and the valgrind runs take them.
+declare -A jobs
+background() {
+  local name=$1
+  shift
+  mkdir -p target/test-logs
+  echo "== test.sh: $name started in the background (target/test-logs/$name.log)"
+  # A session of its own, so that a failed run can stop the job and every process it started.
+  setsid bash -c 'SECONDS=0; "$@" && status=0 || status=$?; echo "== $0: $SECONDS s, exit status $status"; exit $status' \
+    "$name" "$@" >"target/test-logs/$name.log" 2>&1 &
+  jobs[$name]=$!
+}
+finish() {
+  local status=0
+  wait "${jobs[$1]}" || status=$?
+  unset "jobs[$1]"
+  cat "target/test-logs/$1.log"
+  return $status
+}
+trap 'for pid in "${jobs[@]}"; do kill -- "-$pid" 2>/dev/null; done' EXIT
+
 phase setup bash scripts/setup.sh
 phase fmt cargo fmt --all -- --check
 if [ "$quick" = 0 ]; then
@@ -49,14 +73,19 @@ phase build cargo test --workspace --release --no-run -q
 # The FMUs: fmu-build/tests/ and the Python tests load target/fmu/*.fmu.
 phase fmus cargo run --release -q -p fmu-build -- --model ref-tire --model quarter-car --model ref-tire-road \
   --model half-car
+if [ "$quick" = 0 ]; then
+  # Reliability (docs/reliability.md): the paper's case and the road tire's cleat run through fmpy
+  # under valgrind memcheck, and the build of the FMI call fuzzer under AddressSanitizer.
+  background valgrind bash scripts/valgrind-fmpy.sh
+  background asan-build bash scripts/asan-fuzz.sh --build
+fi
 phase rust-tests cargo test --workspace --release
 phase python-tests python_tests
 if [ "$quick" = 0 ]; then
-  # Reliability (docs/reliability.md): the FMI call fuzzer under AddressSanitizer for 60 s (its own
-  # build in target/asan), and the paper's case and the road tire's cleat run through fmpy under
-  # valgrind memcheck.
+  phase valgrind finish valgrind
+  phase asan-build finish asan-build
+  # The in-process FMI tests, then the fuzzer for 60 s, under AddressSanitizer.
   phase asan-fuzz bash scripts/asan-fuzz.sh
-  phase valgrind bash scripts/valgrind-fmpy.sh
 fi
 
 echo "== test.sh: all passed in $((SECONDS - run_started)) s"
