@@ -68,14 +68,18 @@ phase fmt cargo fmt --all -- --check
 if [ "$quick" = 0 ]; then
   phase clippy cargo clippy --workspace --all-targets -- -D warnings
 fi
-# The test binaries, the examples (the Python tests' references) and the binaries, in release.
-phase build cargo test --workspace --release --no-run -q
-# The FMUs: fmu-build/tests/ and the Python tests load target/fmu/*.fmu.
+# The FMUs first: fmu-build/tests/ and the Python tests load target/fmu/*.fmu. Their crates'
+# cdylibs have no hash in their file names, so a build with other features (their describe
+# binaries have none of the tests' dev-dependency features) overwrites the tests' build: built
+# before it, the tests' build is the last and stays fresh.
 phase fmus cargo run --release -q -p fmu-build -- --model ref-tire --model quarter-car --model ref-tire-road \
   --model half-car
+# The test binaries, the examples (the Python tests' references) and the binaries, in release.
+phase build cargo test --workspace --release --no-run -q
 if [ "$quick" = 0 ]; then
   # Reliability (docs/reliability.md): the paper's case and the road tire's cleat run through fmpy
-  # under valgrind memcheck, and the build of the FMI call fuzzer under AddressSanitizer.
+  # under valgrind memcheck, and the build of the FMI call fuzzer under AddressSanitizer, beside
+  # the tests.
   background valgrind bash scripts/valgrind-fmpy.sh
   background asan-build bash scripts/asan-fuzz.sh --build
 fi

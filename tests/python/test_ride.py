@@ -85,7 +85,12 @@ def test_every_input_is_connected_and_both_tires_are_one_fmu():
     comps = hs.SYSTEM.components
     assert comps["front"][0] == comps["rear"][0] == hs.TIRE_FMU
     inputs = {name: {cb for _, (b, cb) in hs.CONNECTIONS if b == name} for name in comps}
+    # wheel.torque and wheel.brake drive a free spin (wheel.spin = 2); the system's tires have their
+    # spin prescribed by omega (the car's wheel.omega), which the defaults keep.
+    free_spin_inputs = {"wheel.torque", "wheel.brake"}
     tire_inputs = {n for n, v in road_tire_description().variables.items() if v.causality == "input"}
+    assert free_spin_inputs <= tire_inputs
+    tire_inputs -= free_spin_inputs
     car_inputs = {n for n, v in half_car_description().variables.items() if v.causality == "input"}
     assert inputs["front"] == inputs["rear"] == tire_inputs
     assert inputs["car"] == car_inputs
