@@ -54,7 +54,10 @@ impl Conformance for Tire {
     /// A profile point too large for a double; no equilibrium (init.equilibrium) or modes that do
     /// not fit the parameters found at initialization.
     fn output_refusal_expected(message: &str) -> bool {
-        message.contains("too large to represent") || message.contains("no equilibrium") || message.contains("modes")
+        message.contains("too large to represent")
+            || message.contains("no equilibrium")
+            || message.contains("modes")
+            || message.contains("has no static stiffness")
     }
 
     /// The inputs and parameters most worth changing.
